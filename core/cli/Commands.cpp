@@ -1,0 +1,253 @@
+// `inbetween train` and `inbetween generate`.
+
+#include "cli/Commands.h"
+#include "cli/CommandSupport.h"
+#include "generation/Generation.h"
+#include "generation/NetworkInterpolator.h"
+#include "net/Device.h"
+#include "training/Checkpoint.h"
+#include "training/Trainer.h"
+
+#include <QCoreApplication>
+#include <QJsonDocument>
+#include <QJsonObject>
+
+namespace ib::cli {
+
+namespace {
+struct TrainText {
+    Q_DECLARE_TR_FUNCTIONS(Cli)
+};
+
+QString jsonLine(const QJsonObject &o) { return QString::fromUtf8(QJsonDocument(o).toJson(QJsonDocument::Compact)); }
+} // namespace
+
+int runTrain(const QStringList &arguments)
+{
+    QCommandLineParser parser;
+    parser.addPositionalArgument(QStringLiteral("CUT"), TrainText::tr("Folder of the cut's drawings."));
+    const QCommandLineOption model(QStringLiteral("model"), TrainText::tr("Model file to write (and to resume)."), QStringLiteral("FILE"));
+    const QCommandLineOption preset(QStringLiteral("preset"), TrainText::tr("quick, scan, cell or scan-rotate (default quick)."), QStringLiteral("P"), QStringLiteral("quick"));
+    const QCommandLineOption minutes(QStringLiteral("minutes"), TrainText::tr("Stop this run after M minutes."), QStringLiteral("M"));
+    const QCommandLineOption iterations(QStringLiteral("iterations"), TrainText::tr("Train the model to N iterations in total."), QStringLiteral("N"));
+    const QCommandLineOption resume(QStringLiteral("resume"), TrainText::tr("Continue the model file if it exists."));
+    const QCommandLineOption overwrite(QStringLiteral("overwrite"), TrainText::tr("Start over even if the model file exists."));
+    const QCommandLineOption device(QStringLiteral("device"), TrainText::tr("auto, cpu or cuda (default auto)."), QStringLiteral("D"), QStringLiteral("auto"));
+    const QCommandLineOption mode(QStringLiteral("mode"), TrainText::tr("auto, scan (line drawings) or cel (painted); default auto."), QStringLiteral("MODE"), QStringLiteral("auto"));
+    const QCommandLineOption precision(QStringLiteral("precision"), TrainText::tr("fp32 or bf16 (default: the preset's)."), QStringLiteral("P"), QStringLiteral("auto"));
+    const QCommandLineOption threads(QStringLiteral("threads"), TrainText::tr("Compute threads (default: physical cores)."), QStringLiteral("N"), QStringLiteral("0"));
+    const QCommandLineOption progress(QStringLiteral("progress"), TrainText::tr("auto, bar, lines, json or none."), QStringLiteral("STYLE"), QStringLiteral("auto"));
+    const QCommandLineOption seed(QStringLiteral("seed"), TrainText::tr("Random seed."), QStringLiteral("N"));
+    const QCommandLineOption checkpointMinutes(QStringLiteral("checkpoint-minutes"), TrainText::tr("Minutes between checkpoints."), QStringLiteral("M"));
+    parser.addOptions({model, preset, minutes, iterations, resume, overwrite, device, mode, precision, threads, progress, seed, checkpointMinutes});
+    if (auto code = parseOrExit(parser, arguments, TrainText::tr("Train the network on one cut's own drawings.")))
+        return *code;
+    if (parser.positionalArguments().size() != 1)
+        return usageError(TrainText::tr("train needs exactly one CUT folder"));
+    if (!parser.isSet(model))
+        return usageError(TrainText::tr("train needs --model FILE"));
+    const auto style = parseProgressStyle(parser.value(progress));
+    if (!style)
+        return usageError(TrainText::tr("Unknown progress style '%1'").arg(parser.value(progress)));
+
+    TrainingRequest request;
+    bool ok = true;
+    if (parser.isSet(minutes)) {
+        request.maxSeconds = parser.value(minutes).toDouble(&ok) * 60.0;
+        if (!ok || request.maxSeconds <= 0)
+            return usageError(TrainText::tr("--minutes needs a positive number"));
+    }
+    if (parser.isSet(iterations)) {
+        request.targetIterations = parser.value(iterations).toLongLong(&ok);
+        if (!ok || request.targetIterations <= 0)
+            return usageError(TrainText::tr("--iterations needs a positive whole number"));
+    }
+    const int threadCount = parser.value(threads).toInt(&ok);
+    if (!ok || threadCount < 0)
+        return usageError(TrainText::tr("--threads needs a whole number"));
+    configureThreads(threadCount);
+    auto dev = resolveDevice(parser.value(device).toStdString());
+    if (!dev.ok())
+        return report(dev.status());
+
+    request.checkpointPath = parser.value(model).toStdString();
+    request.device = *dev;
+    std::error_code ec;
+    const bool exists = std::filesystem::exists(request.checkpointPath, ec);
+    if (exists && !parser.isSet(resume) && !parser.isSet(overwrite))
+        return usageError(TrainText::tr("%1 exists; pass --resume to continue it or --overwrite to start over")
+                              .arg(parser.value(model)));
+    request.resume = parser.isSet(resume) && exists;
+
+    auto cut = loadCut(parser.positionalArguments().front().toStdString());
+    if (!cut.ok())
+        return report(cut.status());
+    for (const auto &note : cut->notes)
+        printError(QString::fromStdString(note));
+    Status trainable = checkTrainable(*cut);
+    if (!trainable.ok())
+        return report(trainable);
+
+    auto settings = settingsFromOptions(parser.value(preset), parser.value(mode), parser.value(precision), *cut);
+    if (!settings.ok())
+        return report(settings.status());
+    if (parser.isSet(seed))
+        settings->seed = parser.value(seed).toULongLong();
+    if (parser.isSet(checkpointMinutes)) {
+        const double m = parser.value(checkpointMinutes).toDouble(&ok);
+        if (!ok || m <= 0)
+            return usageError(TrainText::tr("--checkpoint-minutes needs a positive number"));
+        settings->checkpointIntervalSeconds = m * 60.0;
+    }
+    request.settings = *settings;
+    request.drawings = std::make_shared<const std::vector<cv::Mat>>(cut->drawings);
+    if (!request.resume)
+        printError(TrainText::tr("Training %1 (%2 drawings, %3×%4, %5 mode) with preset %6 on %7")
+                       .arg(parser.positionalArguments().front()).arg(cut->count())
+                       .arg(cut->size().width).arg(cut->size().height)
+                       .arg(QString::fromLatin1(modeName(settings->mode)), parser.value(preset),
+                            QString::fromStdString(request.device.str())));
+
+    TerminalProgress bar(*style);
+    TrainingCallbacks callbacks;
+    callbacks.onProgress = [&](const TrainingProgress &p) {
+        QJsonObject o;
+        o[QStringLiteral("event")] = QStringLiteral("progress");
+        o[QStringLiteral("iteration")] = double(p.iteration);
+        o[QStringLiteral("target_iterations")] = double(p.targetIterations);
+        o[QStringLiteral("loss")] = p.loss;
+        o[QStringLiteral("smoothed_loss")] = p.smoothedLoss;
+        o[QStringLiteral("iterations_per_second")] = p.iterationsPerSecond;
+        o[QStringLiteral("eta_seconds")] = p.etaSeconds;
+        o[QStringLiteral("elapsed_seconds")] = p.elapsedSeconds;
+        double fraction = -1;
+        if (p.targetIterations > 0)
+            fraction = double(p.iteration) / double(p.targetIterations);
+        else if (request.maxSeconds > 0)
+            fraction = p.elapsedSeconds / request.maxSeconds;
+        const QString details = TrainText::tr("iteration %1  loss %2  %3 it/s")
+                                    .arg(p.iteration).arg(p.smoothedLoss, 0, 'f', 5).arg(p.iterationsPerSecond, 0, 'f', 2);
+        bar.update(TrainText::tr("train").toStdString(), fraction, p.etaSeconds, details.toStdString(), jsonLine(o).toStdString());
+    };
+    callbacks.onCheckpoint = [&](int64_t iteration, const std::filesystem::path &path) {
+        if (bar.style() == ProgressStyle::Json) {
+            QJsonObject o;
+            o[QStringLiteral("event")] = QStringLiteral("checkpoint");
+            o[QStringLiteral("iteration")] = double(iteration);
+            o[QStringLiteral("path")] = QString::fromStdString(path.string());
+            printLine(jsonLine(o));
+        }
+    };
+    callbacks.onNote = [&](const std::string &text) { bar.message(text); };
+
+    TrainingControl control;
+    Status status;
+    {
+        InterruptWatcher watcher([&] { control.requestStop(); });
+        status = runTraining(request, control, callbacks);
+    }
+    bar.finish();
+    if (status.code == StatusCode::Cancelled) {
+        // An interrupted run has saved its checkpoint; say where to pick it up.
+        printError(TrainText::tr("%1; the model is saved in %2 (continue with --resume)")
+                       .arg(QString::fromStdString(status.message), parser.value(model)));
+        return exitCodeFor(StatusCode::Cancelled);
+    }
+    if (status.ok())
+        printError(TrainText::tr("Model saved to %1").arg(parser.value(model)));
+    return report(status);
+}
+
+int runGenerate(const QStringList &arguments)
+{
+    QCommandLineParser parser;
+    parser.addPositionalArgument(QStringLiteral("CUT"), TrainText::tr("Folder of the cut's drawings."));
+    const QCommandLineOption model(QStringLiteral("model"), TrainText::tr("Trained model file."), QStringLiteral("FILE"));
+    const QCommandLineOption out(QStringLiteral("out"), TrainText::tr("Folder for the result."), QStringLiteral("DIR"));
+    const QCommandLineOption factor(QStringLiteral("factor"), TrainText::tr("2 (f+1/2) or 4 (f+1/4, f+1/2, f+3/4); default 4."), QStringLiteral("F"), QStringLiteral("4"));
+    const QCommandLineOption format(QStringLiteral("format"), TrainText::tr("png or tif (16 bit); default png."), QStringLiteral("EXT"), QStringLiteral("png"));
+    const QCommandLineOption device(QStringLiteral("device"), TrainText::tr("auto, cpu or cuda (default auto)."), QStringLiteral("D"), QStringLiteral("auto"));
+    const QCommandLineOption precision(QStringLiteral("precision"), TrainText::tr("fp32 or bf16 (default fp32)."), QStringLiteral("P"), QStringLiteral("fp32"));
+    const QCommandLineOption threads(QStringLiteral("threads"), TrainText::tr("Compute threads (default: physical cores)."), QStringLiteral("N"), QStringLiteral("0"));
+    const QCommandLineOption tile(QStringLiteral("tile"), TrainText::tr("Tile size in pixels for large drawings (default 1024)."), QStringLiteral("PX"), QStringLiteral("1024"));
+    const QCommandLineOption progress(QStringLiteral("progress"), TrainText::tr("auto, bar, lines, json or none."), QStringLiteral("STYLE"), QStringLiteral("auto"));
+    parser.addOptions({model, out, factor, format, device, precision, threads, tile, progress});
+    if (auto code = parseOrExit(parser, arguments, TrainText::tr("Generate the inbetweens of a cut with a trained model.")))
+        return *code;
+    if (parser.positionalArguments().size() != 1)
+        return usageError(TrainText::tr("generate needs exactly one CUT folder"));
+    if (!parser.isSet(model) || !parser.isSet(out))
+        return usageError(TrainText::tr("generate needs --model FILE and --out DIR"));
+    bool ok = false;
+    const int f = parser.value(factor).toInt(&ok);
+    if (!ok || (f != 2 && f != 4))
+        return usageError(TrainText::tr("--factor must be 2 or 4"));
+    const QString ext = parser.value(format).toLower();
+    if (ext != QLatin1String("png") && ext != QLatin1String("tif") && ext != QLatin1String("tiff"))
+        return usageError(TrainText::tr("--format must be png or tif"));
+    const auto style = parseProgressStyle(parser.value(progress));
+    if (!style)
+        return usageError(TrainText::tr("Unknown progress style '%1'").arg(parser.value(progress)));
+    Precision prec = Precision::Float32;
+    if (parser.value(precision) == QLatin1String("bf16"))
+        prec = Precision::BFloat16;
+    else if (parser.value(precision) != QLatin1String("fp32"))
+        return usageError(TrainText::tr("--precision must be fp32 or bf16"));
+    TilingSettings tiling;
+    tiling.tileSize = parser.value(tile).toInt(&ok);
+    if (!ok || tiling.tileSize < 64)
+        return usageError(TrainText::tr("--tile needs a size of at least 64 pixels"));
+    configureThreads(parser.value(threads).toInt());
+    auto dev = resolveDevice(parser.value(device).toStdString());
+    if (!dev.ok())
+        return report(dev.status());
+
+    auto checkpoint = Checkpoint::read(parser.value(model).toStdString());
+    if (!checkpoint.ok())
+        return report(checkpoint.status());
+    auto net = checkpoint->restoreModel(*dev);
+    if (!net.ok())
+        return report(net.status());
+    auto cut = loadCut(parser.positionalArguments().front().toStdString());
+    if (!cut.ok())
+        return report(cut.status());
+    for (const auto &note : cut->notes)
+        printError(QString::fromStdString(note));
+    const CheckpointInfo &info = checkpoint->info();
+    if (info.imageWidth != cut->size().width || info.imageHeight != cut->size().height)
+        printError(TrainText::tr("Note: the model was trained on %1×%2 drawings; this cut is %3×%4")
+                       .arg(info.imageWidth).arg(info.imageHeight).arg(cut->size().width).arg(cut->size().height));
+
+    NetworkInterpolator interpolator(*net, *dev, prec, tiling);
+    GenerationRequest request;
+    request.factor = f;
+    request.outputFolder = parser.value(out).toStdString();
+    request.extension = "." + ext.toStdString();
+    TerminalProgress bar(*style);
+    GenerationCallbacks callbacks;
+    const auto started = std::chrono::steady_clock::now();
+    callbacks.onProgress = [&](const GenerationProgress &p) {
+        const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+        const double eta = p.framesDone > 0 ? elapsed / p.framesDone * (p.framesTotal - p.framesDone) : -1;
+        QJsonObject o;
+        o[QStringLiteral("event")] = QStringLiteral("progress");
+        o[QStringLiteral("frame")] = p.framesDone;
+        o[QStringLiteral("frames_total")] = p.framesTotal;
+        o[QStringLiteral("eta_seconds")] = eta;
+        bar.update(TrainText::tr("generate").toStdString(), double(p.framesDone) / p.framesTotal, eta,
+                   TrainText::tr("frame %1/%2").arg(p.framesDone).arg(p.framesTotal).toStdString(), jsonLine(o).toStdString());
+    };
+    CancelToken cancel;
+    Status status;
+    {
+        InterruptWatcher watcher([&] { cancel.cancel(); });
+        status = generateSequence(*cut, interpolator, request, &cancel, callbacks);
+    }
+    bar.finish();
+    if (status.ok())
+        printError(TrainText::tr("Wrote %1 frames and frames.json to %2")
+                       .arg(planFrames(cut->count(), f).size()).arg(parser.value(out)));
+    return report(status);
+}
+
+} // namespace ib::cli

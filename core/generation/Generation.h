@@ -1,0 +1,61 @@
+#pragma once
+// The ×2 / ×4 generation of SPEC.md §5 and the files it writes.
+//   f_{i+1/2} = CNN(f_i, f_{i+1})
+//   f_{i+1/4} = CNN(f_i, f_{i+1/2}),  f_{i+3/4} = CNN(f_{i+1/2}, f_{i+1})
+// Between identical drawings (a hold) nothing is generated: the drawing is
+// repeated, never blended.
+
+#include "generation/Interpolator.h"
+#include "io/Cut.h"
+#include "util/CancelToken.h"
+#include "util/Status.h"
+
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace ib {
+
+// One frame of the result, in playback order.
+struct PlannedFrame {
+    int source = 0;        // index of the drawing it follows (0-based)
+    double fraction = 0;   // 0 for the drawing itself, else 0.25 / 0.5 / 0.75
+    bool generated() const { return fraction > 0; }
+};
+
+// factor 2: 2(n−1)+1 frames; factor 4: 4(n−1)+1 frames.
+std::vector<PlannedFrame> planFrames(int drawingCount, int factor);
+
+// Names of the output files: 0001.png, 0002.png, ...
+std::string frameFileName(int index, const std::string &extension = ".png");
+
+// Two drawings are a hold when they are practically identical.
+bool isHold(const cv::Mat &a, const cv::Mat &b);
+
+// The inbetweens of one pair, in order (1 for factor 2, 3 for factor 4).
+std::vector<cv::Mat> inbetweensForPair(Interpolator &interpolator, const cv::Mat &a, const cv::Mat &b, int factor);
+
+struct GenerationProgress {
+    int framesDone = 0;
+    int framesTotal = 0;
+};
+
+struct GenerationCallbacks {
+    std::function<void(const GenerationProgress &)> onProgress;
+    // Each frame as it is written (index into the plan), for live previews.
+    std::function<void(int frameIndex, const cv::Mat &)> onFrame;
+};
+
+struct GenerationRequest {
+    int factor = 4;
+    std::filesystem::path outputFolder;
+    std::string extension = ".png";
+};
+
+// Writes every frame of the result and frames.json (written last, atomically,
+// so its presence means the sequence is complete).
+Status generateSequence(const Cut &cut, Interpolator &interpolator, const GenerationRequest &request,
+                        const CancelToken *cancel, const GenerationCallbacks &callbacks);
+
+} // namespace ib

@@ -1,0 +1,55 @@
+#pragma once
+// The two-resolution inbetweening network of Yagi (2017), Table 1.
+// Not thread-safe: one thread uses a module instance at a time (generation
+// works on its own copy, see Generator).
+
+#include "net/LayerTable.h"
+
+#include <torch/torch.h>
+
+#include <string>
+
+namespace ib {
+
+enum class OutputActivation { ReLU, Identity, Sigmoid };
+const char *activationName(OutputActivation a);
+bool parseActivation(const std::string &name, OutputActivation *out);
+
+struct NetworkConfig {
+    NetworkShape shape;
+    OutputActivation output = OutputActivation::ReLU; // the paper's choice
+};
+
+struct NetOutput {
+    torch::Tensor high; // x^{1,29}: N×3×H×W
+    torch::Tensor low;  // x^{0,26}: N×3×H/2×W/2
+};
+
+class InbetweenNetImpl : public torch::nn::Module {
+public:
+    explicit InbetweenNetImpl(const NetworkConfig &config);
+
+    // first, second: N×3×H×W in [0,1], H and W multiples of 16.
+    NetOutput forward(const torch::Tensor &first, const torch::Tensor &second);
+
+    const NetworkConfig &config() const { return m_config; }
+
+    // He (Kaiming normal, fan-in) weights and zero biases, as in the paper.
+    void resetParameters();
+
+private:
+    torch::Tensor activate(const torch::Tensor &y, bool isOutput) const;
+
+    NetworkConfig m_config;
+    // Names become checkpoint keys: keep them stable.
+    std::vector<torch::nn::Conv2d> m_high; // layers 0..28
+    std::vector<torch::nn::Conv2d> m_low;  // layers 3..25 at index ℓ-3
+};
+TORCH_MODULE(InbetweenNet);
+
+// Downscale used for the low-res stream and its target (bilinear, ×1/2).
+torch::Tensor halfSize(const torch::Tensor &images);
+
+int64_t parameterCount(torch::nn::Module &module);
+
+} // namespace ib

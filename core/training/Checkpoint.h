@@ -1,0 +1,53 @@
+#pragma once
+// Checkpoints: model, optimizer, iteration, RNG state, settings and format
+// version in one file, written to a temporary name and renamed. The previous
+// checkpoint is kept as FILE.prev until the new one is complete.
+
+#include "net/InbetweenNet.h"
+#include "training/TrainingSettings.h"
+#include "util/Status.h"
+
+#include <torch/torch.h>
+
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace ib {
+
+constexpr int kCheckpointFormatVersion = 1;
+
+struct CheckpointInfo {
+    int formatVersion = kCheckpointFormatVersion;
+    TrainingSettings settings;
+    int64_t iteration = 0;
+    double trainedSeconds = 0;
+    std::string rngState;
+    int imageWidth = 0;   // size of the drawings it was trained on
+    int imageHeight = 0;
+    std::vector<float> lossHistory; // one entry per logged interval
+};
+
+Status saveCheckpoint(const std::filesystem::path &path, InbetweenNet &net, torch::optim::Optimizer *optimizer,
+                      const CheckpointInfo &info);
+
+// A checkpoint read into memory; restore the model and optimizer from it.
+class Checkpoint {
+public:
+    static Result<Checkpoint> read(const std::filesystem::path &path);
+
+    const CheckpointInfo &info() const { return m_info; }
+    // Builds the network described by the settings and loads its weights.
+    Result<InbetweenNet> restoreModel(torch::Device device) const;
+    Status restoreOptimizer(torch::optim::Optimizer &optimizer) const;
+
+private:
+    std::filesystem::path m_path;
+    CheckpointInfo m_info;
+    std::shared_ptr<torch::serialize::InputArchive> m_archive;
+};
+
+std::filesystem::path previousCheckpointPath(const std::filesystem::path &path);
+
+} // namespace ib

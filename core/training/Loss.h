@@ -1,0 +1,28 @@
+#pragma once
+// The paper's weighted mean squared error (SPEC.md §3).
+
+#include "io/Cut.h"
+
+#include <torch/torch.h>
+
+namespace ib {
+
+constexpr double kMinLossWeight = 1.0 / 20.0;
+constexpr double kMaxLossWeight = 1.0;
+
+// Σ over the 5×5 neighbourhood, zero outside the image. x: N×1×H×W.
+torch::Tensor box5(const torch::Tensor &x);
+
+// Per-pixel weights (N×1×H×W) from a target batch N×3×H×W.
+torch::Tensor scanWeights(const torch::Tensor &target);
+torch::Tensor celWeights(const torch::Tensor &target);
+torch::Tensor lossWeights(const torch::Tensor &target, DrawingMode mode);
+
+// mean(w · (x − t)²) over batch, pixels and channels.
+torch::Tensor weightedMse(const torch::Tensor &output, const torch::Tensor &target, const torch::Tensor &weights);
+
+// The training objective: the average of the high-res loss and the low-res
+// loss against the target downscaled to ½ (weights from that target).
+torch::Tensor inbetweenLoss(const torch::Tensor &high, const torch::Tensor &low, const torch::Tensor &target, DrawingMode mode);
+
+} // namespace ib

@@ -1,0 +1,362 @@
+#include "training/Trainer.h"
+#include "net/TensorImage.h"
+#include "training/Augmentation.h"
+#include "training/Loss.h"
+#include "training/Precision.h"
+#include "util/Text.h"
+
+#include <QCoreApplication>
+
+#include <chrono>
+#include <deque>
+
+namespace ib {
+
+namespace {
+struct TrainerText {
+    Q_DECLARE_TR_FUNCTIONS(Trainer)
+};
+
+using Clock = std::chrono::steady_clock;
+
+double secondsSince(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+struct Batch {
+    torch::Tensor first, target, second;
+    std::string rngStateAfter; // sampler state once this batch was drawn
+};
+
+// Prepares batches ahead of the training step on its own thread, so data
+// preparation overlaps the (multi-threaded) convolutions.
+class BatchPrefetcher {
+public:
+    BatchPrefetcher(TripletSampler sampler, int batchSize, size_t depth)
+        : m_sampler(std::move(sampler)), m_batchSize(batchSize), m_depth(depth)
+    {
+        m_thread = std::thread([this] { produce(); });
+    }
+    ~BatchPrefetcher()
+    {
+        {
+            std::lock_guard<std::mutex> lock(m_mutex);
+            m_stop = true;
+        }
+        m_cv.notify_all();
+        m_thread.join();
+    }
+    Batch pop()
+    {
+        std::unique_lock<std::mutex> lock(m_mutex);
+        m_cv.wait(lock, [this] { return !m_queue.empty(); });
+        Batch b = std::move(m_queue.front());
+        m_queue.pop_front();
+        m_cv.notify_all();
+        return b;
+    }
+
+private:
+    void produce()
+    {
+        // One thread for OpenCV here: the training step owns the cores.
+        cv::setNumThreads(1);
+        while (true) {
+            {
+                std::unique_lock<std::mutex> lock(m_mutex);
+                m_cv.wait(lock, [this] { return m_stop || m_queue.size() < m_depth; });
+                if (m_stop)
+                    return;
+            }
+            std::vector<cv::Mat> first, target, second;
+            for (int i = 0; i < m_batchSize; ++i) {
+                TrainingSample s = m_sampler.next();
+                first.push_back(std::move(s.first));
+                target.push_back(std::move(s.target));
+                second.push_back(std::move(s.second));
+            }
+            Batch b{toBatch(first), toBatch(target), toBatch(second), m_sampler.rngState()};
+            {
+                std::lock_guard<std::mutex> lock(m_mutex);
+                m_queue.push_back(std::move(b));
+            }
+            m_cv.notify_all();
+        }
+    }
+
+    TripletSampler m_sampler;
+    int m_batchSize;
+    size_t m_depth;
+    std::mutex m_mutex;
+    std::condition_variable m_cv;
+    std::deque<Batch> m_queue;
+    bool m_stop = false;
+    std::thread m_thread;
+};
+
+int roundUp16(int v) { return (v + 15) / 16 * 16; }
+} // namespace
+
+bool TrainingControl::waitWhilePaused()
+{
+    std::unique_lock<std::mutex> lock(m_mutex);
+    m_cv.wait(lock, [this] { return !m_paused.load() || m_stop.load(); });
+    return !m_stop.load();
+}
+
+Status runTraining(const TrainingRequest &request, TrainingControl &control, const TrainingCallbacks &callbacks)
+{
+    if (!request.drawings || request.drawings->size() < 3)
+        return Status::badInput(toStd(TrainerText::tr("Training needs at least 3 drawings")));
+    const cv::Size imageSize = request.drawings->front().size();
+    auto note = [&](const QString &text) {
+        if (callbacks.onNote)
+            callbacks.onNote(text.toStdString());
+    };
+
+    try {
+        TrainingSettings settings = request.settings;
+        CheckpointInfo info;
+        std::optional<Checkpoint> resumeFrom;
+        std::error_code ec;
+        if (request.resume && std::filesystem::exists(request.checkpointPath, ec)) {
+            auto checkpoint = Checkpoint::read(request.checkpointPath);
+            if (!checkpoint.ok()) {
+                // Fall back to the last complete checkpoint rather than losing the run.
+                const auto prev = previousCheckpointPath(request.checkpointPath);
+                auto previous = Checkpoint::read(prev);
+                if (!previous.ok())
+                    return checkpoint.status();
+                note(TrainerText::tr("%1; resuming from the previous checkpoint %2")
+                         .arg(QString::fromStdString(checkpoint.status().message), displayPath(prev)));
+                checkpoint = std::move(previous);
+            }
+            resumeFrom = std::move(*checkpoint);
+            info = resumeFrom->info();
+            if (info.imageWidth != imageSize.width || info.imageHeight != imageSize.height)
+                return Status::badInput(toStd(TrainerText::tr("%1 was trained on %2×%3 drawings but this cut is %4×%5")
+                                                  .arg(displayPath(request.checkpointPath))
+                                                  .arg(info.imageWidth).arg(info.imageHeight)
+                                                  .arg(imageSize.width).arg(imageSize.height)));
+            settings = info.settings; // a resumed run keeps its own settings
+        }
+        info.settings = settings;
+        info.imageWidth = imageSize.width;
+        info.imageHeight = imageSize.height;
+
+        torch::manual_seed(settings.seed);
+        InbetweenNet net(settings.network);
+        if (resumeFrom) {
+            auto restored = resumeFrom->restoreModel(request.device);
+            if (!restored.ok())
+                return restored.status();
+            net = *restored;
+        }
+        net->to(request.device);
+        net->train();
+        torch::optim::Adam optimizer(net->parameters(), torch::optim::AdamOptions(settings.learningRate).eps(1e-8));
+        if (resumeFrom) {
+            Status s = resumeFrom->restoreOptimizer(optimizer);
+            if (!s.ok())
+                return s;
+        }
+
+        AugmentationSettings aug;
+        aug.translationRange = settings.translationRange;
+        aug.rotationDegrees = settings.rotationDegrees;
+        aug.rotationProbability = settings.rotationProbability;
+        aug.crop = cv::Size(std::min(roundUp16(settings.cropWidth), roundUp16(imageSize.width)),
+                            std::min(roundUp16(settings.cropHeight), roundUp16(imageSize.height)));
+        TripletSampler sampler(request.drawings, paperTriplets(int(request.drawings->size())), aug, settings.seed);
+        if (resumeFrom && !info.rngState.empty() && !sampler.setRngState(info.rngState))
+            note(TrainerText::tr("The stored random state could not be restored; augmentation starts a new sequence"));
+        BatchPrefetcher prefetcher(std::move(sampler), settings.batchSize, 3);
+
+        const Clock::time_point start = Clock::now();
+        double pausedSeconds = 0;
+        auto elapsed = [&] { return secondsSince(start) - pausedSeconds; };
+        double lastCheckpoint = 0, lastProgress = -1, lastPreview = 0;
+        int64_t savedIteration = info.iteration;
+        double smoothed = -1, rate = 0;
+        int64_t rateIterations = 0;
+        double rateStart = 0;
+        double historySum = 0;
+        int historyCount = 0;
+        const double trainedBefore = info.trainedSeconds;
+
+        auto makeProgress = [&](double loss) {
+            TrainingProgress p;
+            p.iteration = info.iteration;
+            p.targetIterations = request.targetIterations;
+            p.loss = loss;
+            p.smoothedLoss = smoothed;
+            p.iterationsPerSecond = rate;
+            p.elapsedSeconds = elapsed();
+            p.paused = control.paused();
+            double eta = -1;
+            if (rate > 0 && request.targetIterations > 0)
+                eta = double(request.targetIterations - info.iteration) / rate;
+            if (request.maxSeconds > 0) {
+                const double left = std::max(0.0, request.maxSeconds - p.elapsedSeconds);
+                eta = eta < 0 ? left : std::min(eta, left);
+            }
+            p.etaSeconds = eta;
+            return p;
+        };
+        auto checkpoint = [&]() -> Status {
+            if (request.checkpointPath.empty())
+                return Status::success();
+            info.trainedSeconds = trainedBefore + elapsed();
+            Status s = saveCheckpoint(request.checkpointPath, net, &optimizer, info);
+            if (s.ok()) {
+                savedIteration = info.iteration;
+                lastCheckpoint = elapsed();
+                if (callbacks.onCheckpoint)
+                    callbacks.onCheckpoint(info.iteration, request.checkpointPath);
+            }
+            return s;
+        };
+        auto preview = [&]() {
+            torch::NoGradGuard noGrad;
+            net->eval();
+            const Triplet t = paperTriplets(int(request.drawings->size())).front();
+            const cv::Mat a = padToMultiple((*request.drawings)[t.first]);
+            const cv::Mat b = padToMultiple((*request.drawings)[t.last]);
+            PrecisionScope precisionScope(settings.precision, request.device);
+            const NetOutput out = net->forward(toTensor(a).to(request.device), toTensor(b).to(request.device));
+            net->train();
+            callbacks.onPreview(info.iteration, cropTo(toMat(out.high), imageSize));
+        };
+
+        while (!control.stopRequested()) {
+            if (request.targetIterations > 0 && info.iteration >= request.targetIterations)
+                break;
+            if (request.maxSeconds > 0 && elapsed() >= request.maxSeconds)
+                break;
+            if (control.paused()) {
+                if (callbacks.onProgress)
+                    callbacks.onProgress(makeProgress(smoothed));
+                const Clock::time_point pauseStart = Clock::now();
+                if (!control.waitWhilePaused()) {
+                    pausedSeconds += secondsSince(pauseStart);
+                    break;
+                }
+                pausedSeconds += secondsSince(pauseStart);
+                rateIterations = 0;
+                rateStart = elapsed();
+            }
+
+            Batch batch = prefetcher.pop();
+            const torch::Tensor first = batch.first.to(request.device);
+            const torch::Tensor second = batch.second.to(request.device);
+            const torch::Tensor target = batch.target.to(request.device);
+            torch::Tensor loss;
+            {
+                PrecisionScope precisionScope(settings.precision, request.device);
+                const NetOutput out = net->forward(first, second);
+                loss = inbetweenLoss(out.high.to(torch::kFloat32), out.low.to(torch::kFloat32), target, settings.mode);
+            }
+            optimizer.zero_grad();
+            loss.backward();
+            optimizer.step();
+            ++info.iteration;
+            info.rngState = batch.rngStateAfter;
+
+            const double lossValue = loss.item<double>();
+            if (!std::isfinite(lossValue))
+                return Status::failure(toStd(TrainerText::tr("Training diverged at iteration %1 (the loss is not a number); "
+                                                             "try a lower learning rate").arg(info.iteration)));
+            smoothed = smoothed < 0 ? lossValue : 0.95 * smoothed + 0.05 * lossValue;
+            historySum += lossValue;
+            if (++historyCount == 10) {
+                info.lossHistory.push_back(float(historySum / historyCount));
+                historySum = 0;
+                historyCount = 0;
+            }
+            ++rateIterations;
+            const double now = elapsed();
+            if (now - rateStart > 0.2)
+                rate = rateIterations / (now - rateStart);
+            if (now - rateStart > 20) { // a window, so the rate follows changes in load
+                rateStart = now;
+                rateIterations = 0;
+            }
+            if (callbacks.onProgress && (now - lastProgress >= 0.25)) {
+                lastProgress = now;
+                callbacks.onProgress(makeProgress(lossValue));
+            }
+            if (callbacks.onPreview && request.previewIntervalSeconds > 0 && now - lastPreview >= request.previewIntervalSeconds) {
+                lastPreview = now;
+                preview();
+            }
+            if (now - lastCheckpoint >= settings.checkpointIntervalSeconds) {
+                Status s = checkpoint();
+                if (!s.ok())
+                    return s;
+            }
+        }
+        if (info.iteration != savedIteration || !std::filesystem::exists(request.checkpointPath, ec)) {
+            Status s = checkpoint();
+            if (!s.ok())
+                return s;
+        }
+        if (callbacks.onProgress)
+            callbacks.onProgress(makeProgress(smoothed));
+        return control.stopRequested() ? Status::cancelled(toStd(TrainerText::tr("Training stopped at iteration %1").arg(info.iteration)))
+                                       : Status::success();
+    } catch (const c10::Error &e) {
+        return Status::failure(toStd(TrainerText::tr("Training failed: %1").arg(QString::fromStdString(e.what_without_backtrace()))));
+    } catch (const std::bad_alloc &) {
+        return Status::failure(toStd(TrainerText::tr("Training ran out of memory; use a smaller preset or crop")));
+    } catch (const std::exception &e) {
+        return Status::failure(toStd(TrainerText::tr("Training failed: %1").arg(QString::fromLocal8Bit(e.what()))));
+    }
+}
+
+Trainer::~Trainer()
+{
+    requestStop();
+    wait();
+}
+
+bool Trainer::start(TrainingRequest request, TrainingCallbacks callbacks, FinishedCallback onFinished)
+{
+    if (m_running.load())
+        return false;
+    wait();
+    m_control = std::make_shared<TrainingControl>();
+    m_running.store(true);
+    auto control = m_control;
+    m_thread = std::thread([this, control, request = std::move(request), callbacks = std::move(callbacks),
+                            onFinished = std::move(onFinished)]() {
+        const Status s = runTraining(request, *control, callbacks);
+        m_running.store(false);
+        if (onFinished)
+            onFinished(s);
+    });
+    return true;
+}
+
+void Trainer::pause()
+{
+    if (m_control)
+        m_control->pause();
+}
+
+void Trainer::resume()
+{
+    if (m_control)
+        m_control->resume();
+}
+
+void Trainer::requestStop()
+{
+    if (m_control)
+        m_control->requestStop();
+}
+
+void Trainer::wait()
+{
+    if (m_thread.joinable())
+        m_thread.join();
+}
+
+} // namespace ib

@@ -1,0 +1,104 @@
+#pragma once
+// The training loop (Qt-free apart from message translation) and a
+// background-thread owner for it.
+//
+// Thread-safety: TrainingControl's methods may be called from any thread.
+// Callbacks run on the training thread; they receive values, never
+// references into the trainer's state, and must not block for long.
+
+#include "io/Cut.h"
+#include "training/Checkpoint.h"
+#include "training/TrainingSettings.h"
+#include "util/Status.h"
+
+#include <opencv2/core.hpp>
+#include <torch/torch.h>
+
+#include <atomic>
+#include <condition_variable>
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <thread>
+
+namespace ib {
+
+struct TrainingProgress {
+    int64_t iteration = 0;
+    int64_t targetIterations = 0; // 0 = open-ended
+    double loss = 0;              // this iteration's objective
+    double smoothedLoss = 0;      // exponential moving average
+    double iterationsPerSecond = 0;
+    double etaSeconds = -1;       // -1 = unknown
+    double elapsedSeconds = 0;    // this run's wall time, pauses excluded
+    bool paused = false;
+};
+
+struct TrainingRequest {
+    std::shared_ptr<const std::vector<cv::Mat>> drawings; // the cut, immutable
+    TrainingSettings settings;
+    std::filesystem::path checkpointPath;
+    bool resume = false;
+    int64_t targetIterations = 0; // total for the model; 0 = no limit
+    double maxSeconds = 0;        // this run's wall time; 0 = no limit
+    torch::Device device = torch::kCPU;
+    double previewIntervalSeconds = 0; // 0 = no previews
+};
+
+struct TrainingCallbacks {
+    std::function<void(const TrainingProgress &)> onProgress;
+    std::function<void(int64_t iteration, const std::filesystem::path &)> onCheckpoint;
+    // The model's prediction for the first triplet's inputs (full drawing).
+    std::function<void(int64_t iteration, const cv::Mat &)> onPreview;
+    std::function<void(const std::string &)> onNote;
+};
+
+// Stop and pause requests. Safe to call from any thread, including signal
+// handlers (requestStop only touches an atomic).
+class TrainingControl {
+public:
+    void requestStop() { m_stop.store(true); m_cv.notify_all(); }
+    void pause() { m_paused.store(true); }
+    void resume() { m_paused.store(false); m_cv.notify_all(); }
+    bool stopRequested() const { return m_stop.load(); }
+    bool paused() const { return m_paused.load(); }
+    // Blocks while paused; returns false if a stop was requested.
+    bool waitWhilePaused();
+
+private:
+    std::atomic<bool> m_stop{false};
+    std::atomic<bool> m_paused{false};
+    std::mutex m_mutex;
+    std::condition_variable m_cv;
+};
+
+// Runs training to completion, the target, the time limit or a stop request,
+// checkpointing on the way and at the end. Returns Ok when it stopped
+// because of a limit or a request, an error status otherwise.
+Status runTraining(const TrainingRequest &request, TrainingControl &control, const TrainingCallbacks &callbacks);
+
+// Owns a training thread. Destroying it requests a stop and joins.
+class Trainer {
+public:
+    using FinishedCallback = std::function<void(const Status &)>;
+    Trainer() = default;
+    ~Trainer();
+    Trainer(const Trainer &) = delete;
+    Trainer &operator=(const Trainer &) = delete;
+
+    // Starts a run; fails if one is already running.
+    bool start(TrainingRequest request, TrainingCallbacks callbacks, FinishedCallback onFinished);
+    void pause();
+    void resume();
+    void requestStop();
+    void wait();
+    bool running() const { return m_running.load(); }
+
+private:
+    std::thread m_thread;
+    std::shared_ptr<TrainingControl> m_control;
+    std::atomic<bool> m_running{false};
+};
+
+} // namespace ib

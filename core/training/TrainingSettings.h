@@ -1,0 +1,48 @@
+#pragma once
+// Everything that defines a training run, as a plain value. Presets are the
+// paper's settings (SPEC.md §6) plus `quick` for a small CPU.
+
+#include "io/Cut.h"
+#include "net/InbetweenNet.h"
+
+#include <QJsonObject>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace ib {
+
+enum class Precision { Float32, BFloat16 };
+const char *precisionName(Precision p);
+
+struct TrainingSettings {
+    std::string preset = "quick";
+    NetworkConfig network;
+    DrawingMode mode = DrawingMode::Scan;
+    int cropWidth = 256;
+    int cropHeight = 256;
+    int batchSize = 4;
+    double learningRate = 2e-4;
+    int translationRange = 40;     // δ in pixels
+    double rotationDegrees = 0.0;  // θ_r; 0 = no rotation augmentation
+    double rotationProbability = 0.0; // chance a sample is rotated rather than translated
+    Precision precision = Precision::Float32;
+    uint64_t seed = 1;
+    double checkpointIntervalSeconds = 180.0;
+
+    QJsonObject toJson() const;
+    static std::optional<TrainingSettings> fromJson(const QJsonObject &json, std::string *error);
+};
+
+// Names of the presets, in the order shown to users.
+std::vector<std::string> presetNames();
+
+// The preset's settings, or nothing for an unknown name. `mode` is the
+// drawing mode of the cut (scan and cell presets fix their own).
+std::optional<TrainingSettings> presetSettings(const std::string &name);
+
+// One-line description of a preset for --help and the GUI.
+std::string presetDescription(const std::string &name);
+
+} // namespace ib

@@ -1,0 +1,39 @@
+#pragma once
+// Helpers shared by the tests: temporary folders, tiny synthetic drawings,
+// the CLI's path.
+
+#include <opencv2/core.hpp>
+
+#include <QString>
+#include <QStringList>
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace ib::test {
+
+// A white RGB drawing (CV_32FC3) with a black disc of `radius` at (cx, cy).
+cv::Mat discDrawing(cv::Size size, double cx, double cy, double radius);
+
+// n drawings of a disc moving `step` pixels to the right per drawing.
+std::vector<cv::Mat> movingDisc(cv::Size size, int n, double step, double radius = 6);
+
+// Writes drawings as 0001.png ... into `folder` (created).
+void writeCut(const std::filesystem::path &folder, const std::vector<cv::Mat> &drawings);
+
+// The `inbetween` binary built with the tests.
+QString cliPath();
+
+struct ProcessResult {
+    int exitCode = -1;
+    QString out;
+    QString err;
+};
+// Runs the CLI with arguments and waits (timeout in seconds).
+ProcessResult runCli(const QStringList &arguments, int timeoutSeconds = 300);
+
+// Thread count for tests (1: they run in parallel).
+void useTestThreads();
+
+} // namespace ib::test

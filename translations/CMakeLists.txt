@@ -1,0 +1,1 @@
+# Translations are added by the targets that use them (see gui/ and core/).
