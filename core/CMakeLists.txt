@@ -25,7 +25,8 @@ file(GLOB IB_CORE_EXTRA CONFIGURE_DEPENDS
     ${CMAKE_CURRENT_SOURCE_DIR}/evaluation/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/evaluation/*.h
     ${CMAKE_CURRENT_SOURCE_DIR}/project/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/project/*.h
     ${CMAKE_CURRENT_SOURCE_DIR}/farm/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/farm/*.h
-    ${CMAKE_CURRENT_SOURCE_DIR}/export/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/export/*.h)
+    ${CMAKE_CURRENT_SOURCE_DIR}/export/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/export/*.h
+    ${CMAKE_CURRENT_SOURCE_DIR}/synthetic/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/synthetic/*.h)
 target_sources(core PRIVATE ${IB_CORE_EXTRA})
 target_include_directories(core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(core PUBLIC Qt6::Core ${TORCH_LIBRARIES} ${OpenCV_LIBS})

@@ -1,0 +1,179 @@
+// Generation order (SPEC.md §5), file counts, frames.json, holds, tiling.
+#include "TestSupport.h"
+#include "generation/Generation.h"
+#include "generation/NetworkInterpolator.h"
+#include "io/ImageIo.h"
+
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QTemporaryDir>
+#include <QtTest>
+
+using namespace ib;
+
+namespace {
+// Each drawing carries its identity in pixel (0,0); the fake network returns
+// a new identity and records which pair it was called with.
+class RecordingInterpolator : public Interpolator {
+public:
+    std::vector<std::pair<float, float>> calls;
+    float nextId = 100;
+    cv::Mat interpolate(const cv::Mat &a, const cv::Mat &b) override
+    {
+        calls.emplace_back(a.at<cv::Vec3f>(0, 0)[0], b.at<cv::Vec3f>(0, 0)[0]);
+        cv::Mat out(a.size(), CV_32FC3, cv::Scalar::all(0.5));
+        out.at<cv::Vec3f>(0, 0) = cv::Vec3f(nextId, 0, 0);
+        nextId += 1;
+        return out;
+    }
+    std::string name() const override { return "recording"; }
+};
+cv::Mat tagged(float id)
+{
+    cv::Mat m(16, 16, CV_32FC3, cv::Scalar::all(1.0));
+    m.at<cv::Vec3f>(0, 0) = cv::Vec3f(id, 0, 0);
+    return m;
+}
+} // namespace
+
+class TestGeneration : public QObject {
+    Q_OBJECT
+private Q_SLOTS:
+    void initTestCase() { test::useTestThreads(); }
+
+    void planCounts_data()
+    {
+        QTest::addColumn<int>("drawings");
+        QTest::addColumn<int>("factor");
+        QTest::addColumn<int>("frames");
+        QTest::newRow("2 drawings ×2") << 2 << 2 << 3;
+        QTest::newRow("5 drawings ×2") << 5 << 2 << 9;   // 2(n−1)+1
+        QTest::newRow("5 drawings ×4") << 5 << 4 << 17;  // 4(n−1)+1
+        QTest::newRow("9 drawings ×4") << 9 << 4 << 33;
+    }
+    void planCounts()
+    {
+        QFETCH(int, drawings);
+        QFETCH(int, factor);
+        QFETCH(int, frames);
+        QCOMPARE(int(planFrames(drawings, factor).size()), frames);
+    }
+
+    void planOrderFactorFour()
+    {
+        const auto plan = planFrames(3, 4);
+        const double fractions[] = {0, 0.25, 0.5, 0.75, 0, 0.25, 0.5, 0.75, 0};
+        const int sources[] = {0, 0, 0, 0, 1, 1, 1, 1, 2};
+        QCOMPARE(plan.size(), size_t(9));
+        for (size_t i = 0; i < plan.size(); ++i) {
+            QCOMPARE(plan[i].fraction, fractions[i]);
+            QCOMPARE(plan[i].source, sources[i]);
+        }
+    }
+
+    // f½ = CNN(f_i, f_{i+1}); f¼ = CNN(f_i, f½); f¾ = CNN(f½, f_{i+1}).
+    void pairOrderFollowsPaper()
+    {
+        RecordingInterpolator net;
+        const auto out = inbetweensForPair(net, tagged(1), tagged(2), 4);
+        QCOMPARE(net.calls.size(), size_t(3));
+        QCOMPARE(net.calls[0], std::make_pair(1.f, 2.f));     // half from the drawings
+        QCOMPARE(net.calls[1], std::make_pair(1.f, 100.f));   // quarter from f_i and f½
+        QCOMPARE(net.calls[2], std::make_pair(100.f, 2.f));   // three quarters from f½ and f_{i+1}
+        QCOMPARE(out.size(), size_t(3));
+        QCOMPARE(out[0].at<cv::Vec3f>(0, 0)[0], 101.f); // ¼
+        QCOMPARE(out[1].at<cv::Vec3f>(0, 0)[0], 100.f); // ½
+        QCOMPARE(out[2].at<cv::Vec3f>(0, 0)[0], 102.f); // ¾
+    }
+
+    // A held drawing is repeated, never blended: no network call.
+    void holdsAreNotInterpolated()
+    {
+        RecordingInterpolator net;
+        const auto out = inbetweensForPair(net, tagged(1), tagged(1), 4);
+        QCOMPARE(net.calls.size(), size_t(0));
+        QCOMPARE(out.size(), size_t(3));
+        QCOMPARE(out[1].at<cv::Vec3f>(0, 0)[0], 1.f);
+    }
+
+    void sequenceFilesAndFramesJson()
+    {
+        QTemporaryDir dir;
+        Cut cut;
+        cut.folder = dir.filePath(QStringLiteral("cut")).toStdString();
+        for (int i = 0; i < 3; ++i) {
+            cut.drawings.push_back(test::discDrawing({32, 16}, 8 + 8 * i, 8, 3));
+            cut.files.push_back(cut.folder / ("d" + std::to_string(i + 1) + ".png"));
+        }
+        RecordingInterpolator net;
+        GenerationRequest request;
+        request.factor = 4;
+        request.outputFolder = dir.filePath(QStringLiteral("out")).toStdString();
+        int progressCalls = 0;
+        GenerationCallbacks callbacks;
+        callbacks.onProgress = [&](const GenerationProgress &p) { ++progressCalls; QCOMPARE(p.framesTotal, 9); };
+        QVERIFY(generateSequence(cut, net, request, nullptr, callbacks).ok());
+        QCOMPARE(progressCalls, 9);
+        for (int i = 1; i <= 9; ++i)
+            QVERIFY(QFile::exists(dir.filePath(QStringLiteral("out/%1.png").arg(i, 4, 10, QLatin1Char('0')))));
+        QVERIFY(!QFile::exists(dir.filePath(QStringLiteral("out/0010.png"))));
+        QFile json(dir.filePath(QStringLiteral("out/frames.json")));
+        QVERIFY(json.open(QIODevice::ReadOnly));
+        const QJsonObject root = QJsonDocument::fromJson(json.readAll()).object();
+        const QJsonArray frames = root.value(QStringLiteral("frames")).toArray();
+        QCOMPARE(frames.size(), 9);
+        QCOMPARE(frames[5].toObject().value(QStringLiteral("file")).toString(), QStringLiteral("0006.png"));
+        QCOMPARE(frames[5].toObject().value(QStringLiteral("source")).toInt(), 1);
+        QCOMPARE(frames[5].toObject().value(QStringLiteral("fraction")).toDouble(), 0.25);
+        QCOMPARE(frames[8].toObject().value(QStringLiteral("sourceFile")).toString(), QStringLiteral("d3.png"));
+        // Output keeps the input size exactly.
+        auto first = loadDrawing(dir.filePath(QStringLiteral("out/0003.png")).toStdString());
+        QVERIFY(first.ok());
+        QCOMPARE(first->size(), cv::Size(32, 16));
+    }
+
+    void cancelStopsEarly()
+    {
+        QTemporaryDir dir;
+        Cut cut;
+        cut.folder = dir.path().toStdString();
+        for (int i = 0; i < 4; ++i) {
+            cut.drawings.push_back(tagged(float(i)));
+            cut.files.push_back("x.png");
+        }
+        RecordingInterpolator net;
+        CancelToken cancel;
+        GenerationCallbacks callbacks;
+        callbacks.onProgress = [&](const GenerationProgress &p) { if (p.framesDone == 2) cancel.cancel(); };
+        GenerationRequest request;
+        request.outputFolder = dir.filePath(QStringLiteral("out")).toStdString();
+        const Status s = generateSequence(cut, net, request, &cancel, callbacks);
+        QCOMPARE(s.code, StatusCode::Cancelled);
+        QVERIFY(!QFile::exists(dir.filePath(QStringLiteral("out/frames.json"))));
+    }
+
+    // Tiled inference matches whole-image inference away from nothing: with
+    // an untrained network the two agree closely (margins carry context).
+    void tilingKeepsSizeAndAgrees()
+    {
+        torch::manual_seed(1);
+        NetworkConfig config;
+        config.shape.width = 0.125;
+        InbetweenNet net(config);
+        const cv::Mat a = test::discDrawing({200, 120}, 60, 60, 20);
+        const cv::Mat b = test::discDrawing({200, 120}, 80, 60, 20);
+        NetworkInterpolator whole(net, torch::kCPU, Precision::Float32, TilingSettings{1024, 64});
+        NetworkInterpolator tiled(net, torch::kCPU, Precision::Float32, TilingSettings{64, 32});
+        const cv::Mat w = whole.interpolate(a, b);
+        const cv::Mat t = tiled.interpolate(a, b);
+        QCOMPARE(w.size(), cv::Size(200, 120));
+        QCOMPARE(t.size(), cv::Size(200, 120));
+        cv::Mat diff;
+        cv::absdiff(w, t, diff);
+        QVERIFY2(cv::mean(diff)[0] < 0.05, qPrintable(QString::number(cv::mean(diff)[0])));
+    }
+};
+
+QTEST_GUILESS_MAIN(TestGeneration)
+#include "tst_generation.moc"

@@ -1,0 +1,185 @@
+// Training lowers the loss; stop + resume continues with the same state;
+// checkpoints are atomic and damaged ones are rejected.
+#include "TestSupport.h"
+#include "training/Checkpoint.h"
+#include "training/Trainer.h"
+
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include <fstream>
+
+using namespace ib;
+namespace fs = std::filesystem;
+
+namespace {
+TrainingSettings tinySettings()
+{
+    TrainingSettings s = *presetSettings("quick");
+    s.network.shape.width = 0.125;
+    s.cropWidth = 48;
+    s.cropHeight = 48;
+    s.batchSize = 2;
+    s.translationRange = 4;
+    s.learningRate = 1e-3;
+    s.checkpointIntervalSeconds = 1e6;
+    return s;
+}
+TrainingRequest tinyRequest(const fs::path &model, int64_t iterations)
+{
+    TrainingRequest r;
+    r.drawings = std::make_shared<const std::vector<cv::Mat>>(test::movingDisc({48, 48}, 4, 3, 5));
+    r.settings = tinySettings();
+    r.checkpointPath = model;
+    r.targetIterations = iterations;
+    return r;
+}
+std::map<std::string, torch::Tensor> optimizerState(const fs::path &model)
+{
+    auto c = Checkpoint::read(model);
+    InbetweenNet net(c->info().settings.network);
+    torch::optim::Adam adam(net->parameters(), torch::optim::AdamOptions(1e-3));
+    c->restoreOptimizer(adam);
+    std::map<std::string, torch::Tensor> out;
+    int i = 0;
+    for (auto &p : net->parameters()) {
+        auto *state = dynamic_cast<torch::optim::AdamParamState *>(adam.state().at(c10::guts::to_string(p.unsafeGetTensorImpl())).get());
+        out["avg" + std::to_string(i)] = state->exp_avg().clone();
+        out["step" + std::to_string(i)] = torch::tensor(double(state->step()));
+        ++i;
+    }
+    return out;
+}
+} // namespace
+
+class TestTraining : public QObject {
+    Q_OBJECT
+private Q_SLOTS:
+    void initTestCase() { test::useTestThreads(); }
+
+    void lossDecreases()
+    {
+        QTemporaryDir dir;
+        TrainingRequest r = tinyRequest(dir.filePath(QStringLiteral("m.ibm")).toStdString(), 120);
+        TrainingControl control;
+        std::vector<double> losses;
+        TrainingCallbacks cb;
+        int progressCalls = 0;
+        cb.onProgress = [&](const TrainingProgress &p) { ++progressCalls; };
+        const Status s = runTraining(r, control, cb);
+        QVERIFY2(s.ok(), s.message.c_str());
+        QVERIFY(progressCalls > 0);
+        auto c = Checkpoint::read(r.checkpointPath);
+        QVERIFY(c.ok());
+        QCOMPARE(c->info().iteration, int64_t(120));
+        const auto &h = c->info().lossHistory; // means of 10 iterations each
+        QCOMPARE(h.size(), size_t(12));
+        const double early = (h[0] + h[1]) / 2, late = (h[10] + h[11]) / 2;
+        QVERIFY2(late < early * 0.8, qPrintable(QStringLiteral("early %1 late %2").arg(early).arg(late)));
+    }
+
+    // Stop at 20, resume to 30: the resumed run starts at 20 with the saved
+    // optimizer moments, and the RNG continues instead of restarting.
+    void stopAndResume()
+    {
+        QTemporaryDir dir;
+        const fs::path model = dir.filePath(QStringLiteral("m.ibm")).toStdString();
+        TrainingControl control;
+        QVERIFY(runTraining(tinyRequest(model, 20), control, {}).ok());
+        const auto saved = optimizerState(model);
+        QCOMPARE(saved.at("step0").item<double>(), 20.0);
+        const std::string rngAt20 = Checkpoint::read(model)->info().rngState;
+
+        TrainingRequest resume = tinyRequest(model, 30);
+        resume.resume = true;
+        int64_t firstIteration = -1;
+        TrainingCallbacks cb;
+        cb.onProgress = [&](const TrainingProgress &p) { if (firstIteration < 0) firstIteration = p.iteration; };
+        TrainingControl control2;
+        QVERIFY(runTraining(resume, control2, cb).ok());
+        QVERIFY(firstIteration >= 21 && firstIteration <= 30);
+        auto after = Checkpoint::read(model);
+        QCOMPARE(after->info().iteration, int64_t(30));
+        QVERIFY(after->info().rngState != rngAt20);
+        const auto resumed = optimizerState(model);
+        QCOMPARE(resumed.at("step0").item<double>(), 30.0); // 20 restored + 10 new, not 10
+        // The previous checkpoint is kept beside the new one.
+        QVERIFY(fs::exists(previousCheckpointPath(model)));
+        QCOMPARE(Checkpoint::read(previousCheckpointPath(model))->info().iteration, int64_t(20));
+        // The moments continued from the saved ones: restoring the .prev
+        // file gives exactly the state saved at iteration 20.
+        const auto prev = optimizerState(previousCheckpointPath(model));
+        QVERIFY(torch::equal(prev.at("avg0"), saved.at("avg0")));
+    }
+
+    void requestStopCheckpoints()
+    {
+        QTemporaryDir dir;
+        const fs::path model = dir.filePath(QStringLiteral("m.ibm")).toStdString();
+        Trainer trainer;
+        std::atomic<int64_t> seen{0};
+        TrainingCallbacks cb;
+        cb.onProgress = [&](const TrainingProgress &p) { seen = p.iteration; };
+        std::promise<Status> done;
+        trainer.start(tinyRequest(model, 0), cb, [&](const Status &s) { done.set_value(s); });
+        QTRY_VERIFY_WITH_TIMEOUT(seen.load() >= 3, 60000);
+        trainer.pause();
+        trainer.resume();
+        trainer.requestStop();
+        const Status s = done.get_future().get();
+        QCOMPARE(s.code, StatusCode::Cancelled);
+        auto c = Checkpoint::read(model);
+        QVERIFY(c.ok());
+        QVERIFY(c->info().iteration >= 3);
+    }
+
+    void damagedCheckpointsRejected()
+    {
+        QTemporaryDir dir;
+        const fs::path model = dir.filePath(QStringLiteral("m.ibm")).toStdString();
+        TrainingControl control;
+        QVERIFY(runTraining(tinyRequest(model, 2), control, {}).ok());
+        const auto size = fs::file_size(model);
+        const fs::path cut = dir.filePath(QStringLiteral("cut.ibm")).toStdString();
+        fs::copy_file(model, cut);
+        fs::resize_file(cut, size / 2);
+        auto truncated = Checkpoint::read(cut);
+        QVERIFY(!truncated.ok());
+        QVERIFY2(truncated.status().message.find("truncated") != std::string::npos, truncated.status().message.c_str());
+        std::ofstream(dir.filePath(QStringLiteral("text.ibm")).toStdString()) << "hello";
+        QVERIFY(!Checkpoint::read(dir.filePath(QStringLiteral("text.ibm")).toStdString()).ok());
+        QVERIFY(!Checkpoint::read(dir.filePath(QStringLiteral("missing.ibm")).toStdString()).ok());
+
+        // A resume whose checkpoint is damaged falls back to the .prev one.
+        TrainingRequest again = tinyRequest(model, 4);
+        again.resume = true;
+        QVERIFY(runTraining(again, control, {}).ok()); // writes .prev = iteration 2
+        fs::resize_file(model, fs::file_size(model) / 3);
+        TrainingRequest fallback = tinyRequest(model, 6);
+        fallback.resume = true;
+        std::string note;
+        TrainingCallbacks cb;
+        cb.onNote = [&](const std::string &n) { note = n; };
+        QVERIFY(runTraining(fallback, control, cb).ok());
+        QVERIFY2(note.find("previous checkpoint") != std::string::npos, note.c_str());
+        QCOMPARE(Checkpoint::read(model)->info().iteration, int64_t(6));
+    }
+
+    void resumeRejectsOtherImageSize()
+    {
+        QTemporaryDir dir;
+        const fs::path model = dir.filePath(QStringLiteral("m.ibm")).toStdString();
+        TrainingControl control;
+        QVERIFY(runTraining(tinyRequest(model, 2), control, {}).ok());
+        TrainingRequest other = tinyRequest(model, 4);
+        other.resume = true;
+        other.drawings = std::make_shared<const std::vector<cv::Mat>>(test::movingDisc({64, 48}, 4, 3, 5));
+        const Status s = runTraining(other, control, {});
+        QCOMPARE(s.code, StatusCode::BadInput);
+        QVERIFY2(s.message.find("48×48") != std::string::npos, s.message.c_str());
+        QCOMPARE(Checkpoint::read(model)->info().iteration, int64_t(2)); // untouched
+    }
+};
+
+QTEST_GUILESS_MAIN(TestTraining)
+#include "tst_training.moc"

@@ -1,0 +1,67 @@
+#!/usr/bin/env bash
+# Set-up, build and the two things a newcomer wants first.
+#
+#   tools/build.sh --run    install what is missing, build, open the app on the
+#                           bundled sample cut (without a display: train and
+#                           generate it with the command-line tool instead)
+#   tools/build.sh --test   install what is missing, build, run every test
+#
+# Packages come from Debian 12. Needs root (or sudo) only when something is
+# missing. BUILD_DIR (default ./build) and JOBS (default: cores) can be set.
+set -euo pipefail
+
+here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+build_dir=${BUILD_DIR:-$here/build}
+jobs=${JOBS:-$(nproc)}
+mode=${1:---run}
+
+packages=(
+    build-essential cmake ninja-build pkg-config
+    libtorch-dev libopenblas0-pthread
+    libopencv-dev
+    qt6-base-dev qt6-base-dev-tools qt6-tools-dev qt6-tools-dev-tools qt6-l10n-tools
+    libqt6charts6-dev qt6-translations-l10n libgl-dev
+    xvfb xauth
+    desktop-file-utils appstream
+    slurm-wlm munge
+)
+
+missing=()
+for p in "${packages[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+    echo "Installing: ${missing[*]}"
+    sudo=""
+    [ "$(id -u)" -eq 0 ] || sudo="sudo"
+    $sudo apt-get update -qq
+    DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+
+cmake -S "$here" -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo
+cmake --build "$build_dir" -j "$jobs"
+
+case "$mode" in
+--run)
+    if [ -n "${DISPLAY:-}${WAYLAND_DISPLAY:-}" ]; then
+        exec "$build_dir/gui/inbetween-studio" "$here/resources/sample_cut"
+    fi
+    echo "No display: training the sample cut with the command-line tool instead (2 minutes)."
+    out=$build_dir/sample-run
+    mkdir -p "$out"
+    "$build_dir/core/inbetween" train "$here/resources/sample_cut" --model "$out/sample.ibm" \
+        --preset quick --minutes 2 --resume
+    "$build_dir/core/inbetween" generate "$here/resources/sample_cut" --model "$out/sample.ibm" \
+        --out "$out/frames" --factor 4
+    echo "Result: $out/frames"
+    ;;
+--test)
+    cd "$build_dir"
+    # Tests run two at a time with one compute thread each (see tests/CMakeLists.txt).
+    ctest -j "$jobs" --output-on-failure --timeout 900
+    ;;
+*)
+    echo "usage: $0 --run | --test" >&2
+    exit 2
+    ;;
+esac
