@@ -27,7 +27,7 @@ int runTrain(const QStringList &arguments)
     QCommandLineParser parser;
     parser.addPositionalArgument(QStringLiteral("CUT"), TrainText::tr("Folder of the cut's drawings."));
     const QCommandLineOption model(QStringLiteral("model"), TrainText::tr("Model file to write (and to resume)."), QStringLiteral("FILE"));
-    const QCommandLineOption preset(QStringLiteral("preset"), TrainText::tr("quick, scan, cell or scan-rotate (default quick)."), QStringLiteral("P"), QStringLiteral("quick"));
+    const QCommandLineOption preset(QStringLiteral("preset"), TrainText::tr("quick, aligned, scan, cell or scan-rotate (default quick)."), QStringLiteral("P"), QStringLiteral("quick"));
     const QCommandLineOption minutes(QStringLiteral("minutes"), TrainText::tr("Stop this run after M minutes."), QStringLiteral("M"));
     const QCommandLineOption iterations(QStringLiteral("iterations"), TrainText::tr("Train the model to N iterations in total."), QStringLiteral("N"));
     const QCommandLineOption resume(QStringLiteral("resume"), TrainText::tr("Continue the model file if it exists."));
@@ -218,7 +218,7 @@ int runGenerate(const QStringList &arguments)
         printError(TrainText::tr("Note: the model was trained on %1×%2 drawings; this cut is %3×%4")
                        .arg(info.imageWidth).arg(info.imageHeight).arg(cut->size().width).arg(cut->size().height));
 
-    NetworkInterpolator interpolator(*net, *dev, prec, tiling);
+    NetworkInterpolator interpolator(*net, *dev, prec, tiling, InferenceOptions::from(info.settings));
     GenerationRequest request;
     request.factor = f;
     request.outputFolder = parser.value(out).toStdString();

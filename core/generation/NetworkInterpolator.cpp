@@ -1,4 +1,5 @@
 #include "generation/NetworkInterpolator.h"
+#include "generation/MotionAlignment.h"
 #include "net/TensorImage.h"
 #include "training/Precision.h"
 
@@ -6,9 +7,12 @@
 
 namespace ib {
 
-NetworkInterpolator::NetworkInterpolator(InbetweenNet net, torch::Device device, Precision precision, TilingSettings tiling)
-    : m_net(std::move(net)), m_device(device), m_precision(precision), m_tiling(tiling)
+NetworkInterpolator::NetworkInterpolator(InbetweenNet net, torch::Device device, Precision precision, TilingSettings tiling,
+                                         InferenceOptions options)
+    : m_net(std::move(net)), m_device(device), m_precision(precision), m_tiling(tiling), m_options(options)
 {
+    if (m_options.alignInputs)
+        m_aligner = std::make_unique<MotionAligner>();
     m_tiling.tileSize = std::max(16, m_tiling.tileSize / 16 * 16);
     m_tiling.margin = std::max(0, m_tiling.margin / 16 * 16);
     m_net->eval();
@@ -47,7 +51,23 @@ cv::Mat featherMask(cv::Size size, int margin, bool left, bool top, bool right, 
 }
 } // namespace
 
-cv::Mat NetworkInterpolator::interpolate(const cv::Mat &firstIn, const cv::Mat &secondIn)
+NetworkInterpolator::~NetworkInterpolator() = default;
+
+cv::Mat NetworkInterpolator::interpolate(const cv::Mat &first, const cv::Mat &second)
+{
+    cv::Mat out;
+    if (m_aligner) {
+        const AlignedPair aligned = m_aligner->alignTowardMiddle(first, second);
+        out = runTiled(aligned.first, aligned.second);
+    } else {
+        out = runTiled(first, second);
+    }
+    if (m_options.cleanOutput && m_options.mode == DrawingMode::Scan)
+        out = cleanLineArt(out);
+    return out;
+}
+
+cv::Mat NetworkInterpolator::runTiled(const cv::Mat &firstIn, const cv::Mat &secondIn)
 {
     const cv::Size size = firstIn.size();
     const cv::Mat first = padToMultiple(firstIn), second = padToMultiple(secondIn);

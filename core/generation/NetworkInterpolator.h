@@ -7,6 +7,8 @@
 #include "net/InbetweenNet.h"
 #include "training/TrainingSettings.h"
 
+#include <memory>
+
 namespace ib {
 
 struct TilingSettings {
@@ -14,20 +16,34 @@ struct TilingSettings {
     int margin = 64;      // context on each side (multiple of 16), blended
 };
 
+// What happens around the network at inference, from the training settings.
+struct InferenceOptions {
+    bool alignInputs = false;
+    bool cleanOutput = false;
+    DrawingMode mode = DrawingMode::Scan;
+    static InferenceOptions from(const TrainingSettings &s) { return {s.alignInputs, s.cleanOutput, s.mode}; }
+};
+
+class MotionAligner;
+
 class NetworkInterpolator : public Interpolator {
 public:
     NetworkInterpolator(InbetweenNet net, torch::Device device, Precision precision = Precision::Float32,
-                        TilingSettings tiling = {});
+                        TilingSettings tiling = {}, InferenceOptions options = {});
+    ~NetworkInterpolator() override;
 
     cv::Mat interpolate(const cv::Mat &first, const cv::Mat &second) override;
     std::string name() const override { return "model"; }
 
 private:
     cv::Mat runPadded(const cv::Mat &first, const cv::Mat &second);
+    cv::Mat runTiled(const cv::Mat &first, const cv::Mat &second);
     InbetweenNet m_net;
     torch::Device m_device;
     Precision m_precision;
     TilingSettings m_tiling;
+    InferenceOptions m_options;
+    std::unique_ptr<MotionAligner> m_aligner;
 };
 
 } // namespace ib

@@ -1,6 +1,7 @@
 #include "training/Trainer.h"
 #include "net/TensorImage.h"
 #include "training/Augmentation.h"
+#include "generation/MotionAlignment.h"
 #include "training/Loss.h"
 #include "training/Precision.h"
 #include "util/Text.h"
@@ -93,6 +94,29 @@ private:
 };
 
 int roundUp16(int v) { return (v + 15) / 16 * 16; }
+
+// The images the sampler draws from and its triplets. With aligned inputs
+// each motion triplet's two outer drawings are replaced by their halfway
+// warps toward each other (computed once here, appended after the drawings).
+std::pair<std::shared_ptr<const std::vector<cv::Mat>>, std::vector<Triplet>>
+trainingImages(const std::shared_ptr<const std::vector<cv::Mat>> &drawings, bool alignInputs)
+{
+    std::vector<Triplet> triplets = paperTriplets(int(drawings->size()));
+    if (!alignInputs)
+        return {drawings, triplets};
+    auto images = std::make_shared<std::vector<cv::Mat>>(*drawings);
+    MotionAligner aligner;
+    for (Triplet &t : triplets) {
+        if (t.first == t.last)
+            continue; // identity triplets are already aligned
+        const AlignedPair pair = aligner.alignTowardMiddle((*drawings)[size_t(t.first)], (*drawings)[size_t(t.last)]);
+        t.first = int(images->size());
+        images->push_back(pair.first);
+        t.last = int(images->size());
+        images->push_back(pair.second);
+    }
+    return {images, triplets};
+}
 } // namespace
 
 bool TrainingControl::waitWhilePaused()
@@ -165,7 +189,10 @@ Status runTraining(const TrainingRequest &request, TrainingControl &control, con
         aug.rotationProbability = settings.rotationProbability;
         aug.crop = cv::Size(std::min(roundUp16(settings.cropWidth), roundUp16(imageSize.width)),
                             std::min(roundUp16(settings.cropHeight), roundUp16(imageSize.height)));
-        TripletSampler sampler(request.drawings, paperTriplets(int(request.drawings->size())), aug, settings.seed);
+        const auto prepared = trainingImages(request.drawings, settings.alignInputs);
+        const std::shared_ptr<const std::vector<cv::Mat>> images = prepared.first;
+        const std::vector<Triplet> triplets = prepared.second;
+        TripletSampler sampler(images, triplets, aug, settings.seed);
         if (resumeFrom && !info.rngState.empty() && !sampler.setRngState(info.rngState))
             note(TrainerText::tr("The stored random state could not be restored; augmentation starts a new sequence"));
         BatchPrefetcher prefetcher(std::move(sampler), settings.batchSize, 3);
@@ -217,9 +244,9 @@ Status runTraining(const TrainingRequest &request, TrainingControl &control, con
         auto preview = [&]() {
             torch::NoGradGuard noGrad;
             net->eval();
-            const Triplet t = paperTriplets(int(request.drawings->size())).front();
-            const cv::Mat a = padToMultiple((*request.drawings)[t.first]);
-            const cv::Mat b = padToMultiple((*request.drawings)[t.last]);
+            const Triplet t = triplets.front();
+            const cv::Mat a = padToMultiple((*images)[size_t(t.first)]);
+            const cv::Mat b = padToMultiple((*images)[size_t(t.last)]);
             PrecisionScope precisionScope(settings.precision, request.device);
             const NetOutput out = net->forward(toTensor(a).to(request.device), toTensor(b).to(request.device));
             net->train();

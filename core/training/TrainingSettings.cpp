@@ -12,7 +12,7 @@ struct PresetText {
 
 const char *precisionName(Precision p) { return p == Precision::Float32 ? "fp32" : "bf16"; }
 
-std::vector<std::string> presetNames() { return {"quick", "scan", "cell", "scan-rotate"}; }
+std::vector<std::string> presetNames() { return {"quick", "aligned", "scan", "cell", "scan-rotate"}; }
 
 std::optional<TrainingSettings> presetSettings(const std::string &name)
 {
@@ -26,6 +26,20 @@ std::optional<TrainingSettings> presetSettings(const std::string &name)
         s.batchSize = 4;
         s.learningRate = 5e-4;
         s.translationRange = 40;
+        s.checkpointIntervalSeconds = 60;
+        return s;
+    }
+    if (name == "aligned") {
+        // quick, but the network sees motion-aligned drawings and learns the
+        // correction; small shifts stand in for the flow's own errors.
+        s.network.shape.width = 0.25;
+        s.cropWidth = 256;
+        s.cropHeight = 256;
+        s.batchSize = 4;
+        s.learningRate = 5e-4;
+        s.translationRange = 6;
+        s.alignInputs = true;
+        s.cleanOutput = true;
         s.checkpointIntervalSeconds = 60;
         return s;
     }
@@ -62,6 +76,8 @@ std::string presetDescription(const std::string &name)
 {
     if (name == "quick")
         return PresetText::tr("quarter-width network, 256×256 crops, batch 4: minutes on a CPU").toStdString();
+    if (name == "aligned")
+        return PresetText::tr("like quick, but on drawings aligned by optical flow, with paper clean-up").toStdString();
     if (name == "scan")
         return PresetText::tr("the paper's douga setting: full network, 1024×512 crops, batch 13, lr 2e-4").toStdString();
     if (name == "cell")
@@ -89,6 +105,8 @@ QJsonObject TrainingSettings::toJson() const
     o[QStringLiteral("precision")] = QString::fromLatin1(precisionName(precision));
     o[QStringLiteral("seed")] = QString::number(seed);
     o[QStringLiteral("checkpointIntervalSeconds")] = checkpointIntervalSeconds;
+    o[QStringLiteral("alignInputs")] = alignInputs;
+    o[QStringLiteral("cleanOutput")] = cleanOutput;
     return o;
 }
 
@@ -135,6 +153,14 @@ std::optional<TrainingSettings> TrainingSettings::fromJson(const QJsonObject &o,
     s.seed = o.value(QStringLiteral("seed")).toString().toULongLong(&ok);
     if (!ok) return fail("seed");
     if (!number("checkpointIntervalSeconds", 1, 1e7, &s.checkpointIntervalSeconds)) return fail("checkpointIntervalSeconds");
+    for (auto [key, field] : {std::pair{"alignInputs", &s.alignInputs}, std::pair{"cleanOutput", &s.cleanOutput}}) {
+        const QJsonValue v = o.value(QLatin1String(key));
+        if (v.isUndefined())
+            continue; // written before the option existed: the paper's behaviour
+        if (!v.isBool())
+            return fail(key);
+        *field = v.toBool();
+    }
     return s;
 }
 

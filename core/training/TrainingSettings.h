@@ -30,6 +30,9 @@ struct TrainingSettings {
     Precision precision = Precision::Float32;
     uint64_t seed = 1;
     double checkpointIntervalSeconds = 180.0;
+    // Improvements over the paper (off in the paper's presets, see docs/quality.md):
+    bool alignInputs = false;  // feed drawings warped halfway along optical flow
+    bool cleanOutput = false;  // return near-white paper to white (scan mode)
 
     QJsonObject toJson() const;
     static std::optional<TrainingSettings> fromJson(const QJsonObject &json, std::string *error);
