@@ -1,0 +1,492 @@
+// Exports: file names and counts, APNG structure, MP4 read back, and that a
+// failure or a cancel leaves an earlier export exactly as it was.
+
+#include "export/Export.h"
+#include "io/AtomicFile.h"
+#include "io/ImageIo.h"
+#include "synthetic/SyntheticAnimation.h"
+
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
+
+#include <cstring>
+
+using namespace ib;
+namespace fs = std::filesystem;
+
+namespace {
+
+// A result of factor 4 from three drawings: 9 frames, originals at 0, 4, 8.
+std::vector<ExportFrame> sampleResult(cv::Size size = {96, 64}, std::uint64_t seed = 3)
+{
+    SyntheticScene scene = randomScene(seed);
+    std::vector<ExportFrame> out;
+    for (int i = 0; i < 9; ++i)
+        out.push_back(ExportFrame::fromImage(renderFrame(scene, i * 0.25, size), i % 4 != 0));
+    return out;
+}
+
+std::vector<std::string> listFolder(const fs::path &dir)
+{
+    std::vector<std::string> names;
+    for (const auto &e : fs::directory_iterator(dir))
+        names.push_back(e.path().filename().string());
+    std::sort(names.begin(), names.end());
+    return names;
+}
+
+std::vector<unsigned char> bytesOf(const fs::path &p)
+{
+    auto r = readFileBytes(p);
+    return r.ok() ? *r : std::vector<unsigned char>();
+}
+
+std::uint32_t be32(const unsigned char *p)
+{
+    return (std::uint32_t(p[0]) << 24) | (std::uint32_t(p[1]) << 16) | (std::uint32_t(p[2]) << 8) | p[3];
+}
+
+std::uint32_t crc(const unsigned char *d, size_t n)
+{
+    std::uint32_t c = 0xFFFFFFFFu;
+    for (size_t i = 0; i < n; ++i) {
+        c ^= d[i];
+        for (int k = 0; k < 8; ++k)
+            c = (c & 1) ? 0xEDB88320u ^ (c >> 1) : c >> 1;
+    }
+    return ~c;
+}
+
+struct Chunk {
+    std::string type;
+    std::vector<unsigned char> data;
+};
+
+// Parses a PNG into chunks, verifying every CRC.
+bool parsePng(const std::vector<unsigned char> &f, std::vector<Chunk> &chunks)
+{
+    static const unsigned char sig[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
+    if (f.size() < 8 || std::memcmp(f.data(), sig, 8) != 0)
+        return false;
+    size_t at = 8;
+    while (at + 12 <= f.size()) {
+        const std::uint32_t len = be32(&f[at]);
+        if (at + 12 + len > f.size())
+            return false;
+        if (crc(&f[at + 4], len + 4) != be32(&f[at + 8 + len]))
+            return false;
+        chunks.push_back({std::string(reinterpret_cast<const char *>(&f[at + 4]), 4),
+                          std::vector<unsigned char>(f.begin() + std::ptrdiff_t(at + 8), f.begin() + std::ptrdiff_t(at + 8 + len))});
+        at += 12 + len;
+    }
+    return at == f.size() && !chunks.empty() && chunks.back().type == "IEND";
+}
+
+void appendChunk(std::vector<unsigned char> &out, const std::string &type, const unsigned char *d, size_t n)
+{
+    for (int s = 24; s >= 0; s -= 8)
+        out.push_back((unsigned char)(n >> s));
+    const size_t at = out.size();
+    out.insert(out.end(), type.begin(), type.end());
+    out.insert(out.end(), d, d + n);
+    const std::uint32_t c = crc(&out[at], n + 4);
+    for (int s = 24; s >= 0; s -= 8)
+        out.push_back((unsigned char)(c >> s));
+}
+
+double meanAbsDiff(const cv::Mat &a, const cv::Mat &b) { return cv::norm(a, b, cv::NORM_L1) / double(a.total() * a.channels()); }
+
+cv::Mat toRgbFloat(const cv::Mat &bgr8)
+{
+    cv::Mat rgb, f;
+    cv::cvtColor(bgr8, rgb, cv::COLOR_BGR2RGB);
+    rgb.convertTo(f, CV_32F, 1.0 / 255.0);
+    return f;
+}
+
+// A file system whose n-th write fails after writing half the bytes, as a
+// disk filling up would.
+class FailingFileSystem : public ExportFileSystem {
+public:
+    explicit FailingFileSystem(int failOnWrite) : m_failOn(failOnWrite) {}
+    Status writeFile(const fs::path &path, const std::vector<unsigned char> &bytes) override
+    {
+        if (++m_writes == m_failOn) {
+            std::vector<unsigned char> half(bytes.begin(), bytes.begin() + std::ptrdiff_t(bytes.size() / 2));
+            ExportFileSystem::writeFile(path, half);
+            return Status::failure("No space left on device");
+        }
+        return ExportFileSystem::writeFile(path, bytes);
+    }
+    int writes() const { return m_writes; }
+
+private:
+    int m_failOn;
+    int m_writes = 0;
+};
+
+} // namespace
+
+class TestExport : public QObject {
+    Q_OBJECT
+
+private Q_SLOTS:
+    void fileNames()
+    {
+        QCOMPARE(QString::fromStdString(sequenceFileName("shot", 7, 4, ".png")), QStringLiteral("shot_0007.png"));
+        QCOMPARE(QString::fromStdString(sequenceFileName("", 12, 4, ".tif")), QStringLiteral("0012.tif"));
+        QCOMPARE(QString::fromStdString(sequenceFileName("a", 12345, 4, ".png")), QStringLiteral("a_12345.png"));
+    }
+
+    void sequenceWithAndWithoutOriginals()
+    {
+        QTemporaryDir tmp;
+        const fs::path dir = tmp.path().toStdString();
+        const auto frames = sampleResult();
+
+        ExportSettings s;
+        s.destination = dir / "all";
+        s.prefix = "cut";
+        auto r = exportFrames(frames, s);
+        QVERIFY2(r.ok(), r.status().message.c_str());
+        QCOMPARE(r->frameCount, 9);
+        std::vector<std::string> expected;
+        for (int i = 1; i <= 9; ++i)
+            expected.push_back(sequenceFileName("cut", i, 4, ".png"));
+        QCOMPARE(listFolder(s.destination), expected);
+        QCOMPARE(plannedExportFiles(frames, s), r->files);
+        // The files are the frames.
+        auto back = loadDrawing(s.destination / "cut_0003.png");
+        QVERIFY(back.ok());
+        QVERIFY(meanAbsDiff(*back, frames[2].image) < 0.003);
+
+        // Without originals: 6 inbetweens, numbered 1..6.
+        s.destination = dir / "inbetweens";
+        s.includeOriginals = false;
+        r = exportFrames(frames, s);
+        QVERIFY2(r.ok(), r.status().message.c_str());
+        QCOMPARE(listFolder(s.destination),
+                 (std::vector<std::string>{"cut_0001.png", "cut_0002.png", "cut_0003.png", "cut_0004.png", "cut_0005.png",
+                                           "cut_0006.png"}));
+        back = loadDrawing(s.destination / "cut_0004.png"); // the 4th inbetween is frame 6 (index 5)
+        QVERIFY(back.ok());
+        QVERIFY(meanAbsDiff(*back, frames[5].image) < 0.003);
+
+        // Numbered by position in the result: the gaps show the originals.
+        s.destination = dir / "positions";
+        s.numbering = ExportNumbering::FramePosition;
+        r = exportFrames(frames, s);
+        QVERIFY(r.ok());
+        QCOMPARE(listFolder(s.destination),
+                 (std::vector<std::string>{"cut_0002.png", "cut_0003.png", "cut_0004.png", "cut_0006.png", "cut_0007.png",
+                                           "cut_0008.png"}));
+    }
+
+    void frameRange()
+    {
+        QTemporaryDir tmp;
+        const fs::path dir = tmp.path().toStdString();
+        const auto frames = sampleResult();
+        ExportSettings s;
+        s.destination = dir / "range";
+        s.firstFrame = 3;
+        s.lastFrame = 6; // frames 4..7 in the user's counting; frame 5 (index 4) is an original
+        auto r = exportFrames(frames, s);
+        QVERIFY2(r.ok(), r.status().message.c_str());
+        QCOMPARE(listFolder(s.destination).size(), size_t(4));
+        s.destination = dir / "range-no-originals";
+        s.includeOriginals = false;
+        r = exportFrames(frames, s);
+        QVERIFY(r.ok());
+        QCOMPARE(r->frameCount, 3);
+        QCOMPARE(listFolder(s.destination), (std::vector<std::string>{"frame_0001.png", "frame_0002.png", "frame_0003.png"}));
+
+        // Out of range, or nothing left to write: usage errors, nothing written.
+        s.destination = dir / "bad";
+        s.lastFrame = 9;
+        r = exportFrames(frames, s);
+        QCOMPARE(r.status().code, StatusCode::UsageError);
+        QVERIFY(QString::fromStdString(r.status().message).contains(QStringLiteral("1–9")));
+        s.firstFrame = s.lastFrame = 4;
+        r = exportFrames(frames, s);
+        QCOMPARE(r.status().code, StatusCode::UsageError);
+        QVERIFY(!fs::exists(s.destination));
+        QVERIFY(exportFrames({}, s).status().code == StatusCode::UsageError);
+    }
+
+    void tiffAndFilesAsInput()
+    {
+        QTemporaryDir tmp;
+        const fs::path dir = tmp.path().toStdString();
+        auto frames = sampleResult();
+        // Frames given as files, as the GUI has them after generation.
+        fs::create_directories(dir / "gen");
+        std::vector<PlannedFrame> plan = planFrames(3, 4);
+        QCOMPARE(plan.size(), size_t(9));
+        for (size_t i = 0; i < frames.size(); ++i)
+            QVERIFY(saveDrawing(dir / "gen" / frameFileName(int(i)), frames[i].image).ok());
+        const auto fromFolder = framesFromGeneratedFolder(dir / "gen", plan);
+        QCOMPARE(fromFolder.size(), size_t(9));
+        QCOMPARE(fromFolder[4].generated, false);
+        QCOMPARE(fromFolder[5].generated, true);
+
+        ExportSettings s;
+        s.destination = dir / "tiff";
+        s.extension = ".tif";
+        auto r = exportFrames(fromFolder, s);
+        QVERIFY2(r.ok(), r.status().message.c_str());
+        QCOMPARE(listFolder(s.destination).size(), size_t(9));
+        const cv::Mat raw = cv::imread((s.destination / "frame_0009.tif").string(), cv::IMREAD_UNCHANGED);
+        QCOMPARE(raw.depth(), CV_16U);
+
+        s.extension = ".jpg";
+        QCOMPARE(exportFrames(fromFolder, s).status().code, StatusCode::UsageError);
+
+        // A missing input file is named.
+        auto broken = fromFolder;
+        broken[2].path = dir / "gen" / "missing.png";
+        s.extension = ".png";
+        s.destination = dir / "broken";
+        r = exportFrames(broken, s);
+        QVERIFY(!r.ok());
+        QVERIFY(QString::fromStdString(r.status().message).contains(QStringLiteral("missing.png")));
+        QVERIFY(!fs::exists(s.destination) || listFolder(s.destination).empty());
+    }
+
+    void staleFramesOfALongerExportAreRemoved()
+    {
+        QTemporaryDir tmp;
+        const fs::path dir = tmp.path().toStdString();
+        const auto frames = sampleResult();
+        ExportSettings s;
+        s.destination = dir;
+        QVERIFY(exportFrames(frames, s).ok());
+        QVERIFY(writeFileAtomic(dir / "notes.txt", std::string("keep me")).ok());
+        QVERIFY(writeFileAtomic(dir / "frame_final.png", std::string("keep me")).ok());
+        QVERIFY(writeFileAtomic(dir / "other_0001.png", std::string("keep me")).ok());
+        s.lastFrame = 3;
+        QVERIFY(exportFrames(frames, s).ok());
+        QCOMPARE(listFolder(dir), (std::vector<std::string>{"frame_0001.png", "frame_0002.png", "frame_0003.png",
+                                                            "frame_0004.png", "frame_final.png", "notes.txt",
+                                                            "other_0001.png"}));
+    }
+
+    void apngStructure()
+    {
+        QTemporaryDir tmp;
+        const fs::path file = fs::path(tmp.path().toStdString()) / "preview.png";
+        const auto frames = sampleResult({90, 60});
+        ExportSettings s;
+        s.format = ExportFormat::AnimatedPng;
+        s.destination = file;
+        s.fps = 12;
+        std::vector<int> progress;
+        ExportCallbacks cb;
+        cb.onProgress = [&](const ExportProgress &p) {
+            QCOMPARE(p.framesTotal, 9);
+            progress.push_back(p.framesDone);
+        };
+        auto r = exportFrames(frames, s, cb);
+        QVERIFY2(r.ok(), r.status().message.c_str());
+        QCOMPARE(progress.front(), 0);
+        QCOMPARE(progress.back(), 9);
+        QVERIFY(std::is_sorted(progress.begin(), progress.end()));
+
+        const auto bytes = bytesOf(file);
+        std::vector<Chunk> chunks;
+        QVERIFY2(parsePng(bytes, chunks), "every chunk is well formed and its CRC right");
+        QCOMPARE(QString::fromStdString(chunks[0].type), QStringLiteral("IHDR"));
+        QCOMPARE(be32(&chunks[0].data[0]), 90u);
+        QCOMPARE(be32(&chunks[0].data[4]), 60u);
+        QCOMPARE(QString::fromStdString(chunks[1].type), QStringLiteral("acTL"));
+        QCOMPARE(be32(&chunks[1].data[0]), 9u); // num_frames
+        QCOMPARE(be32(&chunks[1].data[4]), 0u); // loops forever
+
+        // fcTL and fdAT share one sequence 0, 1, 2, ...; the first fcTL
+        // comes before the IDAT (frame 1 is the default image).
+        std::uint32_t expectSeq = 0;
+        int fctl = 0, idatBeforeSecondFctl = 0;
+        std::vector<std::vector<unsigned char>> frameData(9);
+        for (const Chunk &c : chunks) {
+            if (c.type == "fcTL") {
+                QCOMPARE(c.data.size(), size_t(26));
+                QCOMPARE(be32(&c.data[0]), expectSeq++);
+                QCOMPARE(be32(&c.data[4]), 90u);
+                QCOMPARE(be32(&c.data[8]), 60u);
+                QCOMPARE(be32(&c.data[12]), 0u);
+                QCOMPARE(be32(&c.data[16]), 0u);
+                QCOMPARE(int(c.data[20]) << 8 | c.data[21], 1);  // delay 1/12 s
+                QCOMPARE(int(c.data[22]) << 8 | c.data[23], 12);
+                ++fctl;
+            } else if (c.type == "fdAT") {
+                QVERIFY(fctl >= 2);
+                QCOMPARE(be32(&c.data[0]), expectSeq++);
+                frameData[size_t(fctl - 1)].insert(frameData[size_t(fctl - 1)].end(), c.data.begin() + 4, c.data.end());
+            } else if (c.type == "IDAT") {
+                QCOMPARE(fctl, 1);
+                ++idatBeforeSecondFctl;
+                frameData[0].insert(frameData[0].end(), c.data.begin(), c.data.end());
+            }
+        }
+        QCOMPARE(fctl, 9);
+        QVERIFY(idatBeforeSecondFctl >= 1);
+
+        // A viewer without APNG support shows frame 1.
+        const cv::Mat still = cv::imread(file.string(), cv::IMREAD_COLOR);
+        QCOMPARE(still.cols, 90);
+        QVERIFY(meanAbsDiff(toRgbFloat(still), frames[0].image) < 0.003);
+        // Each frame's data is that frame: rebuild a plain PNG from it.
+        for (int i : {1, 5, 8}) {
+            std::vector<unsigned char> png(bytes.begin(), bytes.begin() + 8);
+            appendChunk(png, "IHDR", chunks[0].data.data(), chunks[0].data.size());
+            appendChunk(png, "IDAT", frameData[size_t(i)].data(), frameData[size_t(i)].size());
+            appendChunk(png, "IEND", nullptr, 0);
+            const cv::Mat m = cv::imdecode(png, cv::IMREAD_COLOR);
+            QVERIFY(!m.empty());
+            QVERIFY(meanAbsDiff(toRgbFloat(m), frames[size_t(i)].image) < 0.003);
+        }
+
+        // Frames of different sizes cannot make one animation.
+        auto mixed = frames;
+        mixed[3].image = renderFrame(randomScene(1), 0, {80, 60});
+        r = exportFrames(mixed, s);
+        QCOMPARE(r.status().code, StatusCode::BadInput);
+        QVERIFY(QString::fromStdString(r.status().message).contains(QStringLiteral("Frame 4")));
+        QCOMPARE(bytesOf(file), bytes); // the earlier preview survives
+    }
+
+    void mp4ReadsBack()
+    {
+        std::string why;
+        if (!mp4ExportAvailable(&why))
+            QSKIP(why.c_str());
+        QTemporaryDir tmp;
+        const fs::path dir = tmp.path().toStdString();
+        for (cv::Size size : {cv::Size(96, 64), cv::Size(95, 63)}) {
+            const auto frames = sampleResult(size);
+            ExportSettings s;
+            s.format = ExportFormat::Mp4Video;
+            s.destination = dir / "プレビュー.mp4"; // a Japanese name must work
+            auto r = exportFrames(frames, s);
+            QVERIFY2(r.ok(), r.status().message.c_str());
+            QVERIFY(!fs::exists(dir / "プレビュー.part.mp4"));
+            cv::VideoCapture cap(s.destination.string());
+            QVERIFY(cap.isOpened());
+            QCOMPARE(int(cap.get(cv::CAP_PROP_FRAME_COUNT)), 9);
+            QCOMPARE(int(cap.get(cv::CAP_PROP_FPS) + 0.5), 24);
+            int read = 0;
+            cv::Mat f;
+            while (cap.read(f)) {
+                if (read == 0) {
+                    QCOMPARE(f.cols, size.width + size.width % 2);
+                    const cv::Mat crop = f(cv::Rect(0, 0, size.width, size.height));
+                    QVERIFY(meanAbsDiff(toRgbFloat(crop), frames[0].image) < 0.05);
+                }
+                ++read;
+            }
+            QCOMPARE(read, 9);
+        }
+        // A folder is not a file name.
+        ExportSettings s;
+        s.format = ExportFormat::Mp4Video;
+        s.destination = dir;
+        QCOMPARE(exportFrames(sampleResult(), s).status().code, StatusCode::UsageError);
+    }
+
+    void failingWriterLeavesThePreviousExportIntact()
+    {
+        QTemporaryDir tmp;
+        const fs::path dir = tmp.path().toStdString();
+        ExportSettings s;
+        s.destination = dir / "seq";
+        QVERIFY(exportFrames(sampleResult({96, 64}, 3), s).ok());
+        std::vector<std::vector<unsigned char>> before;
+        const auto names = listFolder(s.destination);
+        for (const auto &n : names)
+            before.push_back(bytesOf(s.destination / n));
+
+        // A new, different result; the disk fills up at the 3rd file.
+        FailingFileSystem failing(3);
+        auto r = exportFrames(sampleResult({96, 64}, 4), s, {}, nullptr, &failing);
+        QVERIFY(!r.ok());
+        QCOMPARE(r.status().code, StatusCode::Failure);
+        const QString msg = QString::fromStdString(r.status().message);
+        QVERIFY2(msg.contains(QStringLiteral("frame_0003.png")), qPrintable(msg));
+        QVERIFY2(msg.contains(QStringLiteral("No space left on device")), qPrintable(msg));
+        QCOMPARE(failing.writes(), 3); // stopped there
+        QCOMPARE(listFolder(s.destination), names); // no .part left, nothing added
+        for (size_t i = 0; i < names.size(); ++i)
+            QVERIFY2(bytesOf(s.destination / names[i]) == before[i], names[i].c_str());
+
+        // The same for an animated PNG (one write: it fails).
+        ExportSettings a;
+        a.format = ExportFormat::AnimatedPng;
+        a.destination = dir / "anim.png";
+        QVERIFY(exportFrames(sampleResult({96, 64}, 3), a).ok());
+        const auto previous = bytesOf(a.destination);
+        FailingFileSystem failFirst(1);
+        r = exportFrames(sampleResult({96, 64}, 4), a, {}, nullptr, &failFirst);
+        QVERIFY(!r.ok());
+        QVERIFY(QString::fromStdString(r.status().message).contains(QStringLiteral("anim.png")));
+        QCOMPARE(bytesOf(a.destination), previous);
+        QVERIFY(!fs::exists(dir / "anim.png.part"));
+    }
+
+    void cancelLeavesNothingBehind()
+    {
+        QTemporaryDir tmp;
+        const fs::path dir = tmp.path().toStdString();
+        ExportSettings s;
+        s.destination = dir / "seq";
+        QVERIFY(exportFrames(sampleResult({96, 64}, 3), s).ok());
+        const auto names = listFolder(s.destination);
+        const auto first = bytesOf(s.destination / names[0]);
+
+        CancelToken cancel;
+        ExportCallbacks cb;
+        cb.onProgress = [&](const ExportProgress &p) {
+            if (p.framesDone == 4)
+                cancel.cancel();
+        };
+        auto r = exportFrames(sampleResult({96, 64}, 4), s, cb, &cancel);
+        QCOMPARE(r.status().code, StatusCode::Cancelled);
+        QCOMPARE(listFolder(s.destination), names);
+        QCOMPARE(bytesOf(s.destination / names[0]), first);
+
+        for (ExportFormat f : {ExportFormat::AnimatedPng, ExportFormat::Mp4Video}) {
+            ExportSettings v;
+            v.format = f;
+            v.destination = dir / (f == ExportFormat::AnimatedPng ? "a.png" : "a.mp4");
+            CancelToken c2;
+            ExportCallbacks cb2;
+            cb2.onProgress = [&](const ExportProgress &p) {
+                if (p.framesDone == 2)
+                    c2.cancel();
+            };
+            r = exportFrames(sampleResult(), v, cb2, &c2);
+            if (f == ExportFormat::Mp4Video && !mp4ExportAvailable())
+                continue;
+            QCOMPARE(r.status().code, StatusCode::Cancelled);
+            QVERIFY(!fs::exists(v.destination));
+        }
+        QCOMPARE(listFolder(dir), (std::vector<std::string>{"seq"}));
+    }
+
+    void japaneseFolder()
+    {
+        QTemporaryDir tmp;
+        ExportSettings s;
+        s.destination = fs::path(tmp.path().toStdString()) / "書き出し" / "カット1";
+        s.prefix = "中割り";
+        auto r = exportFrames(sampleResult(), s);
+        QVERIFY2(r.ok(), r.status().message.c_str());
+        QVERIFY(fs::exists(s.destination / "中割り_0009.png"));
+    }
+};
+
+QTEST_GUILESS_MAIN(TestExport)
+#include "tst_export.moc"

@@ -1,0 +1,6 @@
+# Developer tools that are not part of the shipped application.
+
+# Renders resources/sample_cut/ (the bundled sample cut) from code, so the
+# drawings can be rebuilt and their origin is on record.
+add_executable(make-sample-cut make_sample_cut.cpp)
+target_link_libraries(make-sample-cut PRIVATE core)
