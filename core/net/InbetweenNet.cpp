@@ -74,6 +74,10 @@ void InbetweenNetImpl::resetParameters()
             torch::nn::init::zeros_(c->bias);
         }
     }
+    if (m_config.residual) {
+        torch::nn::init::zeros_(m_high.back()->weight);
+        torch::nn::init::zeros_(m_low.back()->weight);
+    }
 }
 
 torch::Tensor InbetweenNetImpl::activate(const torch::Tensor &y, bool isOutput) const
@@ -114,7 +118,10 @@ NetOutput InbetweenNetImpl::forward(const torch::Tensor &first, const torch::Ten
         if (highStreamUpsamplesAfter(l))
             x = upsample2(x);
     }
-    return {x, lowStates.back()};
+    if (!m_config.residual)
+        return {x, lowStates.back()};
+    const torch::Tensor base = 0.5 * (first + second);
+    return {base + x, halfSize(base) + lowStates.back()};
 }
 
 int64_t parameterCount(torch::nn::Module &module)

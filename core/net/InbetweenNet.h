@@ -18,6 +18,11 @@ bool parseActivation(const std::string &name, OutputActivation *out);
 struct NetworkConfig {
     NetworkShape shape;
     OutputActivation output = OutputActivation::ReLU; // the paper's choice
+    // Not in the paper: predict a correction to the mean of the two inputs
+    // (output layers start at zero, so an untrained network returns the
+    // cross-fade of its inputs — with motion-aligned inputs, the optical-flow
+    // inbetween — and every iteration refines it).
+    bool residual = false;
 };
 
 struct NetOutput {

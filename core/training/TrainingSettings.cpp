@@ -40,6 +40,8 @@ std::optional<TrainingSettings> presetSettings(const std::string &name)
         s.translationRange = 6;
         s.alignInputs = true;
         s.cleanOutput = true;
+        s.network.residual = true;
+        s.network.output = OutputActivation::Identity;
         s.checkpointIntervalSeconds = 60;
         return s;
     }
@@ -106,6 +108,7 @@ QJsonObject TrainingSettings::toJson() const
     o[QStringLiteral("seed")] = QString::number(seed);
     o[QStringLiteral("checkpointIntervalSeconds")] = checkpointIntervalSeconds;
     o[QStringLiteral("alignInputs")] = alignInputs;
+    o[QStringLiteral("residual")] = network.residual;
     o[QStringLiteral("cleanOutput")] = cleanOutput;
     return o;
 }
@@ -153,7 +156,8 @@ std::optional<TrainingSettings> TrainingSettings::fromJson(const QJsonObject &o,
     s.seed = o.value(QStringLiteral("seed")).toString().toULongLong(&ok);
     if (!ok) return fail("seed");
     if (!number("checkpointIntervalSeconds", 1, 1e7, &s.checkpointIntervalSeconds)) return fail("checkpointIntervalSeconds");
-    for (auto [key, field] : {std::pair{"alignInputs", &s.alignInputs}, std::pair{"cleanOutput", &s.cleanOutput}}) {
+    for (auto [key, field] : {std::pair{"alignInputs", &s.alignInputs}, std::pair{"cleanOutput", &s.cleanOutput},
+                               std::pair{"residual", &s.network.residual}}) {
         const QJsonValue v = o.value(QLatin1String(key));
         if (v.isUndefined())
             continue; // written before the option existed: the paper's behaviour

@@ -115,6 +115,20 @@ private Q_SLOTS:
         QCOMPARE(s.highChannels(12), 128);
     }
 
+    // The residual variant starts as the mean of its inputs: (0.2 + 0.6)/2.
+    void residualStartsAtInputMean()
+    {
+        NetworkConfig config;
+        config.shape.width = 0.125;
+        config.residual = true;
+        config.output = OutputActivation::Identity;
+        InbetweenNet net(config);
+        torch::NoGradGuard noGrad;
+        const NetOutput out = net->forward(torch::full({1, 3, 32, 32}, 0.2f), torch::full({1, 3, 32, 32}, 0.6f));
+        QVERIFY((out.high - 0.4f).abs().max().item<float>() < 1e-6f);
+        QVERIFY((out.low - 0.4f).abs().max().item<float>() < 1e-6f);
+    }
+
     // He initialisation: weight std ≈ sqrt(2 / fan_in), biases zero.
     void heInitialisation()
     {
