@@ -6,7 +6,7 @@ namespace ib {
 
 namespace {
 struct PresetText {
-    Q_DECLARE_TR_FUNCTIONS(Presets)
+    Q_DECLARE_TR_FUNCTIONS(PresetText)
 };
 } // namespace
 
