@@ -1,5 +1,6 @@
 #include "evaluation/Baselines.h"
 #include "evaluation/Metrics.h"
+#include "generation/MotionAlignment.h"
 
 #include <opencv2/imgproc.hpp>
 
@@ -49,18 +50,7 @@ cv::Mat OpticalFlowInterpolator::flow(const cv::Mat &from, const cv::Mat &to)
 
 cv::Mat warpAlongFlow(const cv::Mat &image, const cv::Mat &flow, double fraction)
 {
-    CV_Assert(flow.type() == CV_32FC2 && flow.size() == image.size());
-    cv::Mat map(flow.size(), CV_32FC2);
-    const float k = float(fraction);
-    for (int y = 0; y < flow.rows; ++y) {
-        const cv::Vec2f *f = flow.ptr<cv::Vec2f>(y);
-        cv::Vec2f *m = map.ptr<cv::Vec2f>(y);
-        for (int x = 0; x < flow.cols; ++x)
-            m[x] = cv::Vec2f(float(x) - k * f[x][0], float(y) - k * f[x][1]);
-    }
-    cv::Mat out;
-    cv::remap(image, out, map, cv::noArray(), cv::INTER_LINEAR, cv::BORDER_CONSTANT, cv::Scalar::all(1.0));
-    return out;
+    return warpByFlow(image, flow, fraction);
 }
 
 cv::Mat OpticalFlowInterpolator::interpolate(const cv::Mat &first, const cv::Mat &second)
