@@ -1,9 +1,4 @@
-#include "MainWindow.h"
-#include <QApplication>
-int main(int argc, char **argv)
-{
-    QApplication app(argc, argv);
-    ib::MainWindow w;
-    w.show();
-    return app.exec();
-}
+// The desktop application; everything lives in the gui library.
+#include "Application.h"
+
+int main(int argc, char **argv) { return ib::runStudio(argc, argv); }

@@ -1,0 +1,234 @@
+#include "ExportDialog.h"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDialogButtonBox>
+#include <QDir>
+#include <QDoubleSpinBox>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QLineEdit>
+#include <QPushButton>
+#include <QSpinBox>
+#include <QStandardItemModel>
+#include <QVBoxLayout>
+
+namespace ib {
+
+ExportDialog::ExportDialog(const ExportChoice &initial, int frameCount, bool hasGenerated, bool mp4Available,
+                           const QString &mp4Why, int factor, QWidget *parent)
+    : QDialog(parent), m_frameCount(frameCount), m_mp4Available(mp4Available), m_mp4Why(mp4Why)
+{
+    setWindowTitle(tr("Export"));
+    auto *layout = new QVBoxLayout(this);
+    auto *form = new QFormLayout;
+    m_kind = new QComboBox(this);
+    m_kind->addItem(tr("Image sequence (PNG)"), int(ExportChoice::Kind::PngSequence));
+    m_kind->addItem(tr("Image sequence (TIFF, 16 bit)"), int(ExportChoice::Kind::TiffSequence));
+    m_kind->addItem(tr("Preview video (MP4)"), int(ExportChoice::Kind::Mp4));
+    m_kind->addItem(tr("Animated PNG (APNG)"), int(ExportChoice::Kind::Apng));
+    m_kind->addItem(tr("Timesheet only (XDTS)"), int(ExportChoice::Kind::XdtsOnly));
+    if (!mp4Available) {
+        if (auto *model = qobject_cast<QStandardItemModel *>(m_kind->model())) {
+            QStandardItem *item = model->item(2);
+            item->setEnabled(false);
+            item->setToolTip(mp4Why);
+        }
+    }
+    form->addRow(tr("Format"), m_kind);
+
+    auto *destRow = new QHBoxLayout;
+    m_destination = new QLineEdit(this);
+    auto *browse = new QPushButton(tr("Browse…"), this);
+    destRow->addWidget(m_destination, 1);
+    destRow->addWidget(browse);
+    form->addRow(tr("Destination"), destRow);
+    connect(browse, &QPushButton::clicked, this, &ExportDialog::browse);
+
+    m_prefix = new QLineEdit(this);
+    form->addRow(tr("File name prefix"), m_prefix);
+    m_numbering = new QComboBox(this);
+    m_numbering->addItem(tr("Consecutive (0001, 0002, …)"));
+    m_numbering->addItem(tr("Frame position (gaps where frames are left out)"));
+    form->addRow(tr("Numbering"), m_numbering);
+
+    m_generated = new QCheckBox(factor > 0 ? tr("Include the generated inbetweens (the ×%1 result)").arg(factor)
+                                           : tr("Include the generated inbetweens"), this);
+    m_generated->setToolTip(tr("Inbetweens > Show the ×2 / ×4 Result picks which result is exported"));
+    m_generated->setEnabled(hasGenerated);
+    form->addRow(QString(), m_generated);
+    m_originals = new QCheckBox(tr("Include the original drawings"), this);
+    form->addRow(QString(), m_originals);
+    m_timing = new QComboBox(this);
+    m_timing->addItem(tr("Follow the timesheet (held frames repeated)"));
+    m_timing->addItem(tr("One frame per drawing"));
+    form->addRow(tr("Frames"), m_timing);
+
+    auto *range = new QHBoxLayout;
+    m_first = new QSpinBox(this);
+    m_last = new QSpinBox(this);
+    m_first->setRange(1, std::max(1, frameCount));
+    m_last->setRange(0, std::max(1, frameCount));
+    m_last->setSpecialValueText(tr("end"));
+    range->addWidget(m_first);
+    range->addWidget(new QLabel(tr("to"), this));
+    range->addWidget(m_last);
+    range->addStretch(1);
+    form->addRow(tr("Range"), range);
+
+    m_fps = new QDoubleSpinBox(this);
+    m_fps->setRange(1, 120);
+    m_fps->setDecimals(2);
+    m_fps->setSuffix(tr(" fps"));
+    form->addRow(tr("Frame rate"), m_fps);
+    m_scale = new QSpinBox(this);
+    m_scale->setRange(5, 100);
+    m_scale->setSuffix(tr(" %"));
+    form->addRow(tr("Preview size"), m_scale);
+    m_xdts = new QCheckBox(tr("Also write the timesheet (XDTS) for CLIP STUDIO PAINT and OpenToonz"), this);
+    form->addRow(QString(), m_xdts);
+    layout->addLayout(form);
+
+    m_note = new QLabel(this);
+    m_note->setWordWrap(true);
+    m_note->setForegroundRole(QPalette::PlaceholderText);
+    layout->addWidget(m_note);
+
+    auto *buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, this);
+    buttons->button(QDialogButtonBox::Ok)->setText(tr("Export"));
+    connect(buttons, &QDialogButtonBox::accepted, this, &QDialog::accept);
+    connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
+    layout->addWidget(buttons);
+
+    connect(m_kind, &QComboBox::currentIndexChanged, this, [this] {
+        adjustDestination();
+        updateControls();
+    });
+    connect(m_destination, &QLineEdit::textChanged, this, &ExportDialog::updateControls);
+    ExportChoice c = initial;
+    if (!hasGenerated)
+        c.includeGenerated = false;
+    setChoice(c);
+}
+
+void ExportDialog::setChoice(const ExportChoice &c)
+{
+    m_kind->setCurrentIndex(std::max(0, m_kind->findData(int(c.kind))));
+    m_destination->setText(c.destination);
+    m_prefix->setText(c.prefix);
+    m_numbering->setCurrentIndex(c.framePositionNumbers ? 1 : 0);
+    m_originals->setChecked(c.includeOriginals);
+    m_generated->setChecked(c.includeGenerated && m_generated->isEnabled());
+    m_timing->setCurrentIndex(c.followTiming ? 0 : 1);
+    m_first->setValue(c.firstFrame);
+    m_last->setValue(c.lastFrame);
+    m_fps->setValue(c.fps);
+    m_scale->setValue(int(std::lround(c.previewScale * 100)));
+    m_xdts->setChecked(c.writeXdts);
+    updateControls();
+}
+
+ExportChoice ExportDialog::choice() const
+{
+    ExportChoice c;
+    c.kind = ExportChoice::Kind(m_kind->currentData().toInt());
+    c.destination = m_destination->text().trimmed();
+    c.prefix = m_prefix->text().trimmed().isEmpty() ? QStringLiteral("frame") : m_prefix->text().trimmed();
+    c.framePositionNumbers = m_numbering->currentIndex() == 1;
+    c.includeOriginals = m_originals->isChecked();
+    c.includeGenerated = m_generated->isChecked();
+    c.followTiming = m_timing->currentIndex() == 0;
+    c.firstFrame = m_first->value();
+    c.lastFrame = m_last->value();
+    c.fps = m_fps->value();
+    c.previewScale = m_scale->value() / 100.0;
+    c.writeXdts = m_xdts->isChecked() || c.kind == ExportChoice::Kind::XdtsOnly;
+    return c;
+}
+
+QString ExportDialog::xdtsPathFor(const ExportChoice &c)
+{
+    if (c.kind == ExportChoice::Kind::XdtsOnly)
+        return c.destination;
+    if (c.kind == ExportChoice::Kind::PngSequence || c.kind == ExportChoice::Kind::TiffSequence)
+        return QDir(c.destination).filePath(c.prefix + QStringLiteral(".xdts"));
+    const QFileInfo info(c.destination);
+    return info.dir().filePath(info.completeBaseName() + QStringLiteral(".xdts"));
+}
+
+void ExportDialog::browse()
+{
+    const ExportChoice c = choice();
+    QString picked;
+    switch (c.kind) {
+    case ExportChoice::Kind::PngSequence:
+    case ExportChoice::Kind::TiffSequence:
+        picked = QFileDialog::getExistingDirectory(this, tr("Folder for the image sequence"), c.destination);
+        break;
+    case ExportChoice::Kind::Mp4:
+        picked = QFileDialog::getSaveFileName(this, tr("Preview video"), c.destination, tr("MP4 video (*.mp4)"));
+        break;
+    case ExportChoice::Kind::Apng:
+        picked = QFileDialog::getSaveFileName(this, tr("Animated PNG"), c.destination, tr("Animated PNG (*.png *.apng)"));
+        break;
+    case ExportChoice::Kind::XdtsOnly:
+        picked = QFileDialog::getSaveFileName(this, tr("Timesheet"), c.destination, tr("XDTS timesheet (*.xdts)"));
+        break;
+    }
+    if (!picked.isEmpty())
+        m_destination->setText(picked);
+}
+
+void ExportDialog::adjustDestination()
+{
+    const auto kind = ExportChoice::Kind(m_kind->currentData().toInt());
+    // Suggest the right kind of destination when the format changes.
+    QString dest = m_destination->text();
+    const QFileInfo info(dest);
+    const QString wanted = kind == ExportChoice::Kind::Mp4 ? QStringLiteral("mp4")
+                           : kind == ExportChoice::Kind::Apng ? QStringLiteral("png")
+                           : kind == ExportChoice::Kind::XdtsOnly ? QStringLiteral("xdts")
+                                                                  : QString();
+    if (!dest.isEmpty()) {
+        QString fixed;
+        if (wanted.isEmpty() && !info.suffix().isEmpty())
+            fixed = info.dir().filePath(info.completeBaseName());
+        else if (!wanted.isEmpty() && info.suffix().compare(wanted, Qt::CaseInsensitive) != 0
+                 && !(kind == ExportChoice::Kind::Apng && info.suffix().compare(QLatin1String("apng"), Qt::CaseInsensitive) == 0))
+            fixed = (info.suffix().isEmpty() ? dest : info.dir().filePath(info.completeBaseName())) + QLatin1Char('.') + wanted;
+        if (!fixed.isEmpty() && fixed != dest) {
+            m_destination->setText(fixed);
+        }
+    }
+}
+
+void ExportDialog::updateControls()
+{
+    const auto kind = ExportChoice::Kind(m_kind->currentData().toInt());
+    const bool sequence = kind == ExportChoice::Kind::PngSequence || kind == ExportChoice::Kind::TiffSequence;
+    const bool movie = kind == ExportChoice::Kind::Mp4 || kind == ExportChoice::Kind::Apng;
+    const bool images = kind != ExportChoice::Kind::XdtsOnly;
+    m_prefix->setEnabled(sequence);
+    m_numbering->setEnabled(sequence);
+    m_originals->setEnabled(images);
+    m_timing->setEnabled(images);
+    m_first->setEnabled(images);
+    m_last->setEnabled(images);
+    m_fps->setEnabled(movie);
+    m_scale->setEnabled(movie);
+    m_xdts->setEnabled(images);
+    QString note;
+    if (sequence)
+        note = tr("Files are named %1_0001 … in playback order; they are written under temporary names first, so a failed "
+                  "export leaves earlier files as they were.").arg(m_prefix->text().isEmpty() ? QStringLiteral("frame") : m_prefix->text());
+    else if (kind == ExportChoice::Kind::Mp4 && !m_mp4Available)
+        note = m_mp4Why;
+    else if (kind == ExportChoice::Kind::XdtsOnly)
+        note = tr("Generated drawings are named with letter suffixes (1a, 1b, 1c), which CLIP STUDIO PAINT and OpenToonz read.");
+    m_note->setText(note);
+}
+
+} // namespace ib

@@ -1,0 +1,72 @@
+#pragma once
+// The Export dialog: what to write (image sequence PNG/TIFF, MP4 preview,
+// APNG, and an XDTS timesheet of the result), where, and which frames. It
+// returns an ExportChoice value; the main window turns it into core export
+// calls on a worker. GUI thread only.
+
+#include <QDialog>
+#include <QString>
+
+class QCheckBox;
+class QComboBox;
+class QDoubleSpinBox;
+class QLabel;
+class QLineEdit;
+class QSpinBox;
+
+namespace ib {
+
+struct ExportChoice {
+    enum class Kind { PngSequence, TiffSequence, Mp4, Apng, XdtsOnly };
+    Kind kind = Kind::PngSequence;
+    QString destination;     // folder (sequences) or file (MP4, APNG, XDTS)
+    QString prefix = QStringLiteral("frame");
+    bool framePositionNumbers = false; // numbers keep gaps where frames are left out
+    bool includeOriginals = true;
+    bool includeGenerated = true;      // the result (with inbetweens) or the original timing
+    bool followTiming = true;          // one file per frame (holds repeated) or per drawing
+    int firstFrame = 1;                // 1-based, inclusive
+    int lastFrame = 0;                 // 0 = to the end
+    double fps = 24;
+    double previewScale = 1.0;
+    bool writeXdts = true;             // also write the result's timing next to it
+};
+
+class ExportDialog : public QDialog {
+    Q_OBJECT
+public:
+    // frameCount: frames of the result; hasGenerated: a generated result exists.
+    // factor: the generated result's (×2 or ×4), 0 when there is none.
+    ExportDialog(const ExportChoice &initial, int frameCount, bool hasGenerated, bool mp4Available,
+                 const QString &mp4Why, int factor = 0, QWidget *parent = nullptr);
+
+    ExportChoice choice() const;
+    void setChoice(const ExportChoice &choice);
+
+    // The XDTS written next to a destination.
+    static QString xdtsPathFor(const ExportChoice &choice);
+
+private:
+    void browse();
+    void updateControls();
+    void adjustDestination();
+
+    int m_frameCount;
+    QComboBox *m_kind = nullptr;
+    QLineEdit *m_destination = nullptr;
+    QLineEdit *m_prefix = nullptr;
+    QComboBox *m_numbering = nullptr;
+    QCheckBox *m_originals = nullptr;
+    QCheckBox *m_generated = nullptr;
+    QComboBox *m_timing = nullptr;
+    QSpinBox *m_first = nullptr;
+    QSpinBox *m_last = nullptr;
+    QDoubleSpinBox *m_fps = nullptr;
+    QSpinBox *m_scale = nullptr;
+    QCheckBox *m_xdts = nullptr;
+    QLabel *m_note = nullptr;
+    bool m_mp4Available;
+    QString m_mp4Why;
+};
+
+} // namespace ib

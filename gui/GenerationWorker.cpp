@@ -1,0 +1,117 @@
+#include "GenerationWorker.h"
+#include "ImageConvert.h"
+
+#include "generation/Generation.h"
+#include "io/Cut.h"
+#include "io/ImageIo.h"
+#include "generation/NetworkInterpolator.h"
+#include "net/Device.h"
+#include "training/Checkpoint.h"
+#include "util/CancelToken.h"
+
+#include <QPointer>
+
+namespace ib {
+
+GenerationWorker::GenerationWorker(QObject *parent) : QObject(parent) { qRegisterMetaType<ib::GenerationOutcome>(); }
+
+GenerationWorker::~GenerationWorker()
+{
+    cancel();
+    wait();
+}
+
+void GenerationWorker::cancel()
+{
+    if (m_cancel)
+        m_cancel->cancel();
+}
+
+void GenerationWorker::wait()
+{
+    if (m_thread.joinable())
+        m_thread.join();
+}
+
+bool GenerationWorker::start(const GenerationJob &job)
+{
+    if (m_active)
+        return false;
+    wait();
+    m_cancel = std::make_shared<CancelToken>();
+    m_active = true;
+    auto cancel = m_cancel;
+    m_thread = std::thread([this, job, cancel] {
+        GenerationOutcome outcome;
+        outcome.factor = job.factor;
+        outcome.outputFolder = job.outputFolder;
+        int done = 0;
+        try {
+            auto device = resolveDevice(job.device.toStdString());
+            if (!device.ok())
+                throw std::runtime_error(device.status().message);
+            auto checkpoint = Checkpoint::read(job.checkpointPath.toStdString());
+            if (!checkpoint.ok())
+                throw std::runtime_error(checkpoint.status().message);
+            auto net = checkpoint->restoreModel(*device);
+            if (!net.ok())
+                throw std::runtime_error(net.status().message);
+            TilingSettings tiling;
+            tiling.tileSize = std::max(64, job.tileSize / 16 * 16);
+            NetworkInterpolator interpolator(*net, *device, checkpoint->info().settings.precision, tiling,
+                                             InferenceOptions::from(checkpoint->info().settings));
+            GenerationRequest request;
+            request.factor = job.factor;
+            request.outputFolder = job.outputFolder.toStdString();
+            GenerationCallbacks callbacks;
+            callbacks.onProgress = [this, &done](const GenerationProgress &p) {
+                done = p.framesDone;
+                Q_EMIT progress(p.framesDone, p.framesTotal);
+            };
+            callbacks.onFrame = [this](int index, const cv::Mat &image) { Q_EMIT frameReady(index, toQImage(image)); };
+            Status s = generateSequence(*job.cut, interpolator, request, cancel.get(), callbacks);
+            for (const GenerationExtra &extra : job.extras) {
+                if (!s.ok())
+                    break;
+                if (cancel->cancelled()) {
+                    s = Status::cancelled(tr("Generation cancelled").toStdString());
+                    break;
+                }
+                const std::vector<cv::Mat> between = inbetweensForPair(interpolator, job.cut->drawings[size_t(extra.from)],
+                                                                       job.cut->drawings[size_t(extra.to)], extra.factor);
+                for (size_t i = 0; i < extra.quarters.size() && s.ok(); ++i) {
+                    const int q = extra.quarters[i];
+                    const cv::Mat &image = extra.factor == 2 ? between.front() : between[size_t(q - 1)];
+                    const std::filesystem::path file = extra.files[i].toStdString();
+                    std::error_code ec;
+                    std::filesystem::create_directories(file.parent_path(), ec);
+                    s = saveDrawing(file, image);
+                    if (s.ok())
+                        Q_EMIT extraReady(extra.keys[i], toQImage(image));
+                }
+            }
+            outcome.kind = s.ok() ? GenerationOutcome::Kind::Finished
+                           : s.code == StatusCode::Cancelled ? GenerationOutcome::Kind::Cancelled
+                                                             : GenerationOutcome::Kind::Failed;
+            outcome.message = QString::fromStdString(s.message);
+        } catch (const c10::Error &e) {
+            outcome.kind = GenerationOutcome::Kind::Failed;
+            outcome.message = tr("Generation failed: %1").arg(QString::fromStdString(e.what_without_backtrace()));
+        } catch (const std::exception &e) {
+            outcome.kind = GenerationOutcome::Kind::Failed;
+            outcome.message = QString::fromLocal8Bit(e.what());
+        }
+        outcome.framesDone = done;
+        QMetaObject::invokeMethod(
+            this,
+            [this, outcome] {
+                wait();
+                m_active = false;
+                Q_EMIT finished(outcome);
+            },
+            Qt::QueuedConnection);
+    });
+    return true;
+}
+
+} // namespace ib

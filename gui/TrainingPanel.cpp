@@ -1,0 +1,335 @@
+#include "TrainingPanel.h"
+
+#include <QChart>
+#include <QChartView>
+#include <QComboBox>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QLineSeries>
+#include <QLogValueAxis>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSpinBox>
+#include <QValueAxis>
+#include <QVBoxLayout>
+
+#include <cmath>
+
+namespace ib {
+
+namespace {
+constexpr int kMaxPlotPoints = 2000;
+
+QString clockText(double seconds)
+{
+    if (seconds < 0)
+        return QStringLiteral("–");
+    const qint64 s = qint64(std::llround(seconds));
+    if (s >= 3600)
+        return QStringLiteral("%1:%2:%3").arg(s / 3600).arg((s / 60) % 60, 2, 10, QLatin1Char('0')).arg(s % 60, 2, 10, QLatin1Char('0'));
+    return QStringLiteral("%1:%2").arg(s / 60).arg(s % 60, 2, 10, QLatin1Char('0'));
+}
+
+// Halves a series by dropping every other point, keeping the last.
+void decimate(QLineSeries *series)
+{
+    const QList<QPointF> points = series->points();
+    QList<QPointF> kept;
+    kept.reserve(points.size() / 2 + 1);
+    for (int i = 0; i < points.size(); i += 2)
+        kept << points[i];
+    if (!points.isEmpty() && kept.last() != points.last())
+        kept << points.last();
+    series->replace(kept);
+}
+} // namespace
+
+TrainingPanel::TrainingPanel(QWidget *parent) : QWidget(parent)
+{
+    auto *layout = new QVBoxLayout(this);
+    auto *form = new QFormLayout;
+    m_preset = new QComboBox(this);
+    for (const QString &p : TrainingWorker::presets())
+        m_preset->addItem(p, p);
+    m_presetInfo = new QLabel(this);
+    m_presetInfo->setWordWrap(true);
+    m_presetInfo->setForegroundRole(QPalette::PlaceholderText);
+    m_device = new QComboBox(this);
+    for (const QString &d : TrainingWorker::availableDevices()) {
+        const QString label = d == QLatin1String("auto") ? tr("Automatic") : d == QLatin1String("cpu") ? tr("CPU") : tr("GPU (CUDA)");
+        m_device->addItem(label, d);
+    }
+    m_device->setToolTip(tr("Where the network runs. On the CPU, training uses all cores but one, so the window stays responsive."));
+    m_budget = new QSpinBox(this);
+    m_budget->setRange(0, 100000);
+    m_budget->setSuffix(tr(" min"));
+    m_budget->setSpecialValueText(tr("until stopped"));
+    m_budget->setValue(10);
+    m_budget->setToolTip(tr("Wall-clock time for this run; the model is saved when it ends"));
+    m_iterations = new QSpinBox(this);
+    m_iterations->setRange(0, 100000000);
+    m_iterations->setSingleStep(100);
+    m_iterations->setSpecialValueText(tr("no target"));
+    m_iterations->setToolTip(tr("Stop when the model has been trained this many iterations in total"));
+    form->addRow(tr("Preset"), m_preset);
+    form->addRow(QString(), m_presetInfo);
+    form->addRow(tr("Device"), m_device);
+    form->addRow(tr("Time budget"), m_budget);
+    form->addRow(tr("Iterations"), m_iterations);
+    layout->addLayout(form);
+
+    auto *buttons = new QHBoxLayout;
+    m_start = new QPushButton(tr("Start"), this);
+    m_pause = new QPushButton(tr("Pause"), this);
+    m_resume = new QPushButton(tr("Resume"), this);
+    m_stop = new QPushButton(tr("Stop"), this);
+    m_start->setToolTip(tr("Train the network on this cut's drawings"));
+    m_stop->setToolTip(tr("Stop training; the model is saved and can be continued later"));
+    for (QPushButton *b : {m_start, m_pause, m_resume, m_stop})
+        buttons->addWidget(b);
+    layout->addLayout(buttons);
+    connect(m_start, &QPushButton::clicked, this, &TrainingPanel::startRequested);
+    connect(m_pause, &QPushButton::clicked, this, &TrainingPanel::pauseRequested);
+    connect(m_resume, &QPushButton::clicked, this, &TrainingPanel::resumeRequested);
+    connect(m_stop, &QPushButton::clicked, this, &TrainingPanel::stopRequested);
+
+    m_progress = new QProgressBar(this);
+    m_progress->setRange(0, 1000);
+    m_progress->setValue(0);
+    m_progress->setTextVisible(true);
+    m_progress->setFormat(tr("Not started"));
+    layout->addWidget(m_progress);
+    m_figures = new QLabel(this);
+    m_figures->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    layout->addWidget(m_figures);
+    m_status = new QLabel(this);
+    m_status->setWordWrap(true);
+    m_status->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    layout->addWidget(m_status);
+
+    // Loss plot: raw loss faint, smoothed loss strong, log scale.
+    auto *chart = new QChart;
+    chart->legend()->setVisible(true);
+    chart->legend()->setAlignment(Qt::AlignBottom);
+    chart->setMargins(QMargins(2, 2, 2, 2));
+    chart->setBackgroundRoundness(0);
+    m_loss = new QLineSeries(chart);
+    m_loss->setName(tr("loss"));
+    m_smoothed = new QLineSeries(chart);
+    m_smoothed->setName(tr("smoothed"));
+    QPen faint(QColor(120, 150, 200));
+    faint.setWidthF(1.0);
+    m_loss->setPen(faint);
+    QPen strong(QColor(20, 60, 160));
+    strong.setWidthF(2.0);
+    m_smoothed->setPen(strong);
+    chart->addSeries(m_loss);
+    chart->addSeries(m_smoothed);
+    m_xAxis = new QValueAxis(chart);
+    m_xAxis->setTitleText(tr("iteration"));
+    m_xAxis->setLabelFormat(QStringLiteral("%d"));
+    m_xAxis->setRange(0, 100);
+    m_yAxis = new QLogValueAxis(chart);
+    m_yAxis->setTitleText(tr("loss"));
+    m_yAxis->setLabelFormat(QStringLiteral("%.3g"));
+    m_yAxis->setBase(10);
+    m_yAxis->setRange(1e-3, 1);
+    chart->addAxis(m_xAxis, Qt::AlignBottom);
+    chart->addAxis(m_yAxis, Qt::AlignLeft);
+    for (QLineSeries *s : {m_loss, m_smoothed}) {
+        s->attachAxis(m_xAxis);
+        s->attachAxis(m_yAxis);
+    }
+    m_chartView = new QChartView(chart, this);
+    m_chartView->setRenderHint(QPainter::Antialiasing);
+    m_chartView->setMinimumHeight(170);
+    layout->addWidget(m_chartView, 2);
+
+    m_previewCaption = new QLabel(tr("Prediction (drawings 1 and 3 → 2)"), this);
+    layout->addWidget(m_previewCaption);
+    m_previewLabel = new QLabel(this);
+    m_previewLabel->setAlignment(Qt::AlignCenter);
+    m_previewLabel->setMinimumHeight(120);
+    m_previewLabel->setFrameShape(QFrame::StyledPanel);
+    m_previewLabel->setText(tr("The model's prediction appears here while it trains"));
+    m_previewLabel->setWordWrap(true);
+    m_previewLabel->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Ignored);
+    layout->addWidget(m_previewLabel, 2);
+
+    auto presetChanged = [this] {
+        m_presetInfo->setText(TrainingWorker::presetDescription(preset()));
+        Q_EMIT settingsChanged();
+    };
+    connect(m_preset, &QComboBox::currentIndexChanged, this, presetChanged);
+    connect(m_device, &QComboBox::currentIndexChanged, this, &TrainingPanel::settingsChanged);
+    connect(m_budget, &QSpinBox::valueChanged, this, &TrainingPanel::settingsChanged);
+    connect(m_iterations, &QSpinBox::valueChanged, this, &TrainingPanel::settingsChanged);
+    m_presetInfo->setText(TrainingWorker::presetDescription(preset()));
+    updateButtons();
+}
+
+QString TrainingPanel::preset() const { return m_preset->currentData().toString(); }
+
+void TrainingPanel::setPreset(const QString &preset)
+{
+    const int i = m_preset->findData(preset);
+    if (i >= 0)
+        m_preset->setCurrentIndex(i);
+}
+
+QString TrainingPanel::device() const { return m_device->currentData().toString(); }
+
+void TrainingPanel::setDevice(const QString &device)
+{
+    const int i = m_device->findData(device);
+    if (i >= 0)
+        m_device->setCurrentIndex(i);
+}
+
+int TrainingPanel::budgetMinutes() const { return m_budget->value(); }
+void TrainingPanel::setBudgetMinutes(int minutes) { m_budget->setValue(minutes); }
+qint64 TrainingPanel::targetIterations() const { return m_iterations->value(); }
+void TrainingPanel::setTargetIterations(qint64 iterations) { m_iterations->setValue(int(std::min<qint64>(iterations, m_iterations->maximum()))); }
+
+void TrainingPanel::setState(State state)
+{
+    m_state = state;
+    updateButtons();
+    switch (state) {
+    case State::Running: m_progress->setFormat(tr("Training… %p%")); break;
+    case State::Paused: m_progress->setFormat(tr("Paused")); break;
+    case State::Stopping: m_progress->setFormat(tr("Stopping, saving the model…")); break;
+    default: break;
+    }
+}
+
+void TrainingPanel::setResumableIteration(qint64 iteration)
+{
+    m_resumable = iteration;
+    updateButtons();
+}
+
+void TrainingPanel::updateButtons()
+{
+    const bool idle = m_state == State::Idle;
+    m_start->setEnabled(idle);
+    m_start->setText(idle && m_resumable > 0 ? tr("Continue") : tr("Start"));
+    m_start->setToolTip(idle && m_resumable > 0 ? tr("Continue training the saved model from iteration %1").arg(m_resumable)
+                                                : tr("Train the network on this cut's drawings"));
+    m_pause->setEnabled(m_state == State::Running);
+    m_resume->setEnabled(m_state == State::Paused);
+    m_stop->setEnabled(m_state == State::Running || m_state == State::Paused);
+    const bool editable = idle || m_state == State::NoCut;
+    m_preset->setEnabled(editable && m_resumable <= 0);
+    m_device->setEnabled(editable);
+    m_budget->setEnabled(editable);
+    m_iterations->setEnabled(editable);
+    if (m_state == State::NoCut) {
+        m_start->setEnabled(false);
+        m_progress->setFormat(tr("Open a cut to train"));
+    } else if (idle && m_progress->value() == 0) {
+        m_progress->setFormat(m_resumable > 0 ? tr("Saved model at iteration %1").arg(m_resumable) : tr("Not started"));
+    }
+}
+
+void TrainingPanel::showProgress(const TrainingUpdate &u)
+{
+    const double fraction = u.fraction();
+    if (fraction < 0) {
+        m_progress->setRange(0, 0); // busy indicator for open-ended runs
+    } else {
+        m_progress->setRange(0, 1000);
+        m_progress->setValue(int(std::lround(fraction * 1000)));
+    }
+    m_figures->setText(tr("iteration %1 · %2 it/s · ETA %3 · loss %4")
+                           .arg(u.iteration)
+                           .arg(u.iterationsPerSecond, 0, 'f', u.iterationsPerSecond < 10 ? 2 : 1)
+                           .arg(clockText(u.etaSeconds))
+                           .arg(u.smoothedLoss, 0, 'g', 4));
+    if (u.paused && m_state == State::Running)
+        setState(State::Paused);
+    if (!u.paused && u.iteration > 0 && u.loss > 0)
+        addPoint(double(u.iteration), u.loss, u.smoothedLoss > 0 ? u.smoothedLoss : u.loss);
+}
+
+void TrainingPanel::addPoint(double iteration, double loss, double smoothed)
+{
+    if (!(loss > 0) || !std::isfinite(loss))
+        return;
+    if (!m_loss->points().isEmpty() && iteration <= m_loss->points().last().x())
+        return;
+    const bool first = m_loss->count() == 0;
+    m_loss->append(iteration, loss);
+    if (smoothed > 0 && std::isfinite(smoothed))
+        m_smoothed->append(iteration, smoothed);
+    if (m_loss->count() > kMaxPlotPoints) {
+        decimate(m_loss);
+        decimate(m_smoothed);
+    }
+    m_minLoss = first ? std::min(loss, smoothed) : std::min({m_minLoss, loss, smoothed});
+    m_maxLoss = first ? std::max(loss, smoothed) : std::max({m_maxLoss, loss, smoothed});
+    m_maxIteration = std::max(m_maxIteration, iteration);
+    m_xAxis->setRange(0, std::max(10.0, m_maxIteration * 1.05));
+    const double lo = std::pow(10.0, std::floor(std::log10(m_minLoss)));
+    const double hi = std::pow(10.0, std::ceil(std::log10(m_maxLoss * 1.0001)));
+    m_yAxis->setRange(lo, hi > lo ? hi : lo * 10);
+}
+
+void TrainingPanel::setLossHistory(const QVector<float> &history)
+{
+    clearPlot();
+    double smoothed = -1;
+    for (int i = 0; i < history.size(); ++i) {
+        const double v = history[i];
+        smoothed = smoothed < 0 ? v : 0.8 * smoothed + 0.2 * v;
+        addPoint(double((i + 1) * 10), v, smoothed);
+    }
+}
+
+void TrainingPanel::clearPlot()
+{
+    m_loss->clear();
+    m_smoothed->clear();
+    m_minLoss = m_maxLoss = m_maxIteration = 0;
+    m_xAxis->setRange(0, 100);
+    m_yAxis->setRange(1e-3, 1);
+}
+
+int TrainingPanel::plottedPoints() const { return m_loss->count(); }
+
+void TrainingPanel::showPreview(qint64 iteration, const QImage &image)
+{
+    m_preview = image;
+    m_previewCaption->setText(tr("Prediction at iteration %1 (drawings 1 and 3 → 2)").arg(iteration));
+    updatePreviewLabel();
+}
+
+void TrainingPanel::updatePreviewLabel()
+{
+    if (m_preview.isNull())
+        return;
+    const QSize box = m_previewLabel->contentsRect().size();
+    if (box.width() < 8 || box.height() < 8)
+        return;
+    m_previewLabel->setPixmap(QPixmap::fromImage(m_preview.scaled(box, Qt::KeepAspectRatio, Qt::SmoothTransformation)));
+}
+
+void TrainingPanel::resizeEvent(QResizeEvent *event)
+{
+    QWidget::resizeEvent(event);
+    updatePreviewLabel();
+}
+
+void TrainingPanel::showStatus(const QString &text, bool error)
+{
+    m_status->setText(text);
+    QPalette pal = palette();
+    if (error)
+        pal.setColor(QPalette::WindowText, QColor(190, 20, 20));
+    m_status->setPalette(pal);
+}
+
+QString TrainingPanel::statusText() const { return m_status->text(); }
+
+} // namespace ib

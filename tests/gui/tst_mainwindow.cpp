@@ -1,0 +1,479 @@
+// The animator's window end to end, on the offscreen platform: open a tiny
+// synthetic cut, step with keys, click the timesheet, train a little (start,
+// stop, close during training), generate ×2, export, and reopen the project.
+
+#include "ExportWorker.h"
+#include "FrameCache.h"
+#include "GenerationWorker.h"
+#include "MainWindow.h"
+#include "OnionSkinPanel.h"
+#include "TestSupport.h"
+#include "TimesheetView.h"
+#include "TrainingPanel.h"
+#include "TrainingWorker.h"
+
+#include "timing/Xdts.h"
+
+#include <QAction>
+#include <QMenu>
+#include <QMessageBox>
+#include <QMimeData>
+#include <QSettings>
+#include <QTimer>
+#include <QPushButton>
+#include <QSignalSpy>
+#include <QStandardPaths>
+#include <QTemporaryDir>
+#include <QtTest>
+
+using namespace ib;
+
+namespace {
+
+StudioOptions testOptions()
+{
+    StudioOptions o;
+    o.useSettings = false;
+    o.interactive = false;
+    o.cacheBytes = 64ll << 20;
+    return o;
+}
+
+// Shows the window and makes it the active one, so its shortcuts fire.
+bool showActive(MainWindow &w)
+{
+    w.show();
+    QApplication::setActiveWindow(&w);
+    return QTest::qWaitForWindowExposed(&w) && QTest::qWaitForWindowActive(&w);
+}
+
+bool openAndWait(MainWindow &w, const QString &path)
+{
+    QSignalSpy opened(&w, &MainWindow::cutOpened);
+    QSignalSpy failed(&w, &MainWindow::openFailed);
+    w.openPath(path);
+    for (int i = 0; i < 600 && opened.isEmpty() && failed.isEmpty(); ++i)
+        QTest::qWait(50);
+    if (!failed.isEmpty())
+        qWarning() << "open failed:" << failed.first().first().toString();
+    return !opened.isEmpty();
+}
+
+int darkPixels(const QImage &image, QRect area)
+{
+    int n = 0;
+    for (int y = area.top(); y <= area.bottom(); ++y)
+        for (int x = area.left(); x <= area.right(); ++x)
+            if (qGray(image.pixel(x, y)) < 100)
+                ++n;
+    return n;
+}
+
+// True where the pixel is distinctly red (previous-drawing tint).
+bool reddish(QRgb c) { return qRed(c) > qGreen(c) + 40 && qRed(c) > qBlue(c) + 40; }
+bool bluish(QRgb c) { return qBlue(c) > qRed(c) + 40 && qBlue(c) > qGreen(c) + 40; }
+
+} // namespace
+
+class TestMainWindow : public QObject {
+    Q_OBJECT
+private:
+    QTemporaryDir m_dir;
+    QString m_cut;
+
+private Q_SLOTS:
+    void initTestCase()
+    {
+        QStandardPaths::setTestModeEnabled(true);
+        test::useTestThreads();
+        QVERIFY(m_dir.isValid());
+        m_cut = m_dir.filePath(QStringLiteral("c001"));
+        // Five drawings of a disc moving right by 8 px: 64×64.
+        test::writeCut(m_cut.toStdString(), test::movingDisc(cv::Size(64, 64), 5, 8.0, 6));
+    }
+
+    void opensStepsAndScrubs()
+    {
+        MainWindow w(testOptions());
+        QVERIFY(showActive(w));
+        QVERIFY(openAndWait(w, m_cut));
+        QCOMPARE(w.session().drawingCount(), 5);
+        QCOMPARE(w.frameCount(), 5); // no XDTS: one drawing per frame
+        QCOMPARE(w.currentFrame(), 0);
+        QVERIFY(!w.viewer()->image().isNull());
+        QCOMPARE(w.viewer()->image().size(), QSize(64, 64));
+
+        // Keys: arrows, period/comma, Home/End, looping past the ends.
+        QTest::keyClick(&w, Qt::Key_Right);
+        QCOMPARE(w.currentFrame(), 1);
+        QTest::keyClick(&w, Qt::Key_Period);
+        QCOMPARE(w.currentFrame(), 2);
+        QTest::keyClick(&w, Qt::Key_Comma);
+        QCOMPARE(w.currentFrame(), 1);
+        QTest::keyClick(&w, Qt::Key_Left);
+        QCOMPARE(w.currentFrame(), 0);
+        QTest::keyClick(&w, Qt::Key_End);
+        QCOMPARE(w.currentFrame(), 4);
+        QTest::keyClick(&w, Qt::Key_Right); // loop is on
+        QCOMPARE(w.currentFrame(), 0);
+        QTest::keyClick(&w, Qt::Key_Home);
+        QCOMPARE(w.currentFrame(), 0);
+
+        // Clicking a timesheet cell jumps there, and the viewer follows:
+        // drawing 4's disc is at x = 0.3·64 + 3·8 ≈ 43.
+        TimesheetView *sheet = w.timesheetView();
+        const QRect cell = sheet->cellRect(0, 3);
+        QTest::mouseClick(sheet->viewport(), Qt::LeftButton, {}, cell.center());
+        QCOMPARE(w.currentFrame(), 3);
+        QCOMPARE(sheet->currentFrame(), 3);
+        const QImage shown = w.viewer()->image();
+        QVERIFY(darkPixels(shown, QRect(40, 29, 6, 6)) > 20);
+        QCOMPARE(darkPixels(shown, QRect(16, 29, 6, 6)), 0);
+        // Dragging scrubs.
+        QTest::mousePress(sheet->viewport(), Qt::LeftButton, {}, sheet->cellRect(0, 0).center());
+        QMouseEvent move(QEvent::MouseMove, QPointF(sheet->cellRect(0, 2).center()), sheet->viewport()->mapToGlobal(QPointF(sheet->cellRect(0, 2).center())),
+                         Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
+        QApplication::sendEvent(sheet->viewport(), &move);
+        QTest::mouseRelease(sheet->viewport(), Qt::LeftButton, {}, sheet->cellRect(0, 2).center());
+        QCOMPARE(w.currentFrame(), 2);
+
+        // Onion skin toggled by its key: the previous drawing shows in red
+        // where the disc was (x ≈ 27), the next in blue (x ≈ 43).
+        const bool before = w.onionSkin().enabled;
+        QTest::keyClick(&w, Qt::Key_O);
+        QCOMPARE(w.onionSkin().enabled, !before);
+        if (!w.onionSkin().enabled)
+            QTest::keyClick(&w, Qt::Key_O);
+        QVERIFY(w.onionSkin().enabled);
+        const QImage onion = w.viewer()->image();
+        QVERIFY(reddish(onion.pixel(27, 32)));
+        QVERIFY(bluish(onion.pixel(43, 32)));
+        QCOMPARE(qGray(onion.pixel(35, 32)) < 60, true); // the current disc on top
+
+        // Space plays, space stops.
+        QTest::keyClick(&w, Qt::Key_Space);
+        QVERIFY(w.isPlaying());
+        QTest::qWait(200);
+        QTest::keyClick(&w, Qt::Key_Space);
+        QVERIFY(!w.isPlaying());
+    }
+
+    void trainsGeneratesExportsAndReopens()
+    {
+        const QString exportDir = m_dir.filePath(QStringLiteral("export"));
+        {
+            MainWindow w(testOptions());
+            QVERIFY(showActive(w));
+            QVERIFY(openAndWait(w, m_cut));
+            TrainingPanel *panel = w.trainingPanel();
+            panel->setPreset(QStringLiteral("quick"));
+            panel->setDevice(QStringLiteral("cpu"));
+            panel->setBudgetMinutes(0);
+            panel->setTargetIterations(3);
+            QVERIFY(panel->startButton()->isEnabled());
+
+            // A tiny run to its target.
+            QSignalSpy finished(&w, &MainWindow::trainingFinished);
+            QTest::mouseClick(panel->startButton(), Qt::LeftButton);
+            QVERIFY(w.trainingRunning());
+            QVERIFY(finished.wait(300000));
+            auto outcome = finished.takeFirst().first().value<TrainingOutcome>();
+            QVERIFY2(outcome.kind == TrainingOutcome::Kind::Finished, qPrintable(outcome.message));
+            QCOMPARE(outcome.iteration, qint64(3));
+            QVERIFY(QFileInfo::exists(w.session().checkpointPath));
+            QVERIFY(panel->plottedPoints() >= 1);
+
+            // Start without a target, stop it from the panel: it checkpoints.
+            panel->setTargetIterations(0);
+            QSignalSpy progress(w.findChild<TrainingWorker *>(), &TrainingWorker::progress);
+            QTest::mouseClick(panel->startButton(), Qt::LeftButton);
+            QVERIFY(w.trainingRunning());
+            // The window stays responsive while training: step frames.
+            QTest::keyClick(&w, Qt::Key_Right);
+            QCOMPARE(w.currentFrame(), 1);
+            QVERIFY(progress.wait(120000));
+            QTest::mouseClick(panel->pauseButton(), Qt::LeftButton);
+            QCOMPARE(panel->state(), TrainingPanel::State::Paused);
+            QTest::mouseClick(panel->resumeButton(), Qt::LeftButton);
+            QCOMPARE(panel->state(), TrainingPanel::State::Running);
+            QTest::mouseClick(panel->stopButton(), Qt::LeftButton);
+            QVERIFY(finished.wait(120000));
+            outcome = finished.takeFirst().first().value<TrainingOutcome>();
+            QVERIFY2(outcome.kind == TrainingOutcome::Kind::Stopped, qPrintable(outcome.message));
+            QVERIFY(outcome.iteration > 3);
+            QCOMPARE(TrainingWorker::readCheckpoint(w.session().checkpointPath).iteration, outcome.iteration);
+            QVERIFY(!panel->statusText().isEmpty());
+
+            // Generate ×2: 5 drawings on ones → 9 frames, shown as they come.
+            QSignalSpy generated(&w, &MainWindow::generationFinished);
+            QSignalSpy frames(w.findChild<GenerationWorker *>(), &GenerationWorker::frameReady);
+            QVERIFY(w.action(QStringLiteral("generate2"))->isEnabled());
+            w.action(QStringLiteral("generate2"))->trigger();
+            QVERIFY(w.generationRunning());
+            QVERIFY(generated.wait(300000));
+            const auto gen = generated.takeFirst().first().value<GenerationOutcome>();
+            QVERIFY2(gen.kind == GenerationOutcome::Kind::Finished, qPrintable(gen.message));
+            QCOMPARE(frames.count(), 9);
+            const QDir out(gen.outputFolder);
+            for (int i = 1; i <= 9; ++i)
+                QVERIFY(out.exists(QStringLiteral("%1.png").arg(i, 4, 10, QLatin1Char('0'))));
+            QVERIFY(out.exists(QStringLiteral("frames.json")));
+            QVERIFY(w.showGenerated());
+            QCOMPARE(w.frameCount(), 9);
+            QCOMPARE(w.session().availableGeneratedCount(), 4);
+            w.setCurrentFrame(1);
+            QVERIFY(w.viewer()->caption().contains(QStringLiteral("1b")));
+            QVERIFY(w.viewer()->caption().contains(tr("generated")));
+            // "Show generated" off: back to the 5 drawings.
+            QTest::keyClick(&w, Qt::Key_G);
+            QVERIFY(!w.showGenerated());
+            QCOMPARE(w.frameCount(), 5);
+            QTest::keyClick(&w, Qt::Key_G);
+            QCOMPARE(w.frameCount(), 9);
+
+            // ×4 as well (17 frames), then back to the ×2 result.
+            w.generate(4);
+            QVERIFY(generated.wait(300000));
+            QCOMPARE(generated.takeFirst().first().value<GenerationOutcome>().kind, GenerationOutcome::Kind::Finished);
+            QCOMPARE(w.frameCount(), 17);
+            QCOMPARE(w.session().availableGeneratedCount(), 12);
+            QVERIFY(w.action(QStringLiteral("useResult2"))->isEnabled());
+            w.action(QStringLiteral("useResult2"))->trigger();
+            QCOMPARE(w.session().factor(), 2);
+            QCOMPARE(w.frameCount(), 9);
+
+            // Export: PNG sequence of the result plus its XDTS.
+            ExportChoice choice;
+            choice.kind = ExportChoice::Kind::PngSequence;
+            choice.destination = exportDir;
+            choice.prefix = QStringLiteral("c001");
+            choice.writeXdts = true;
+            QSignalSpy exported(&w, &MainWindow::exportFinished);
+            QVERIFY(w.startExport(choice));
+            QVERIFY(exported.wait(120000));
+            const auto ex = exported.takeFirst().first().value<ExportOutcome>();
+            QVERIFY2(ex.ok, qPrintable(ex.message));
+            for (int i = 1; i <= 9; ++i)
+                QVERIFY(QFileInfo::exists(QDir(exportDir).filePath(QStringLiteral("c001_%1.png").arg(i, 4, 10, QLatin1Char('0')))));
+            QVERIFY(!QFileInfo::exists(QDir(exportDir).filePath(QStringLiteral("c001_0010.png"))));
+            const QImage second(QDir(exportDir).filePath(QStringLiteral("c001_0002.png")));
+            QCOMPARE(second.size(), QSize(64, 64));
+            auto sheet = readXdts(QDir(exportDir).filePath(QStringLiteral("c001.xdts")).toStdString());
+            QVERIFY2(sheet.ok(), sheet.ok() ? "" : sheet.status().message.c_str());
+            QCOMPARE(sheet->duration, 9);
+            QCOMPARE(QString::fromStdString(sheet->columns.at(0).at(0).drawing), QStringLiteral("1"));
+            QCOMPARE(QString::fromStdString(sheet->columns.at(0).at(1).drawing), QStringLiteral("1b"));
+            QCOMPARE(QString::fromStdString(sheet->columns.at(0).at(2).drawing), QStringLiteral("2"));
+
+            // Generated frames only, numbered by position; and an APNG.
+            choice.includeOriginals = false;
+            choice.framePositionNumbers = true;
+            choice.prefix = QStringLiteral("ib");
+            choice.writeXdts = false;
+            QVERIFY(w.startExport(choice));
+            QVERIFY(exported.wait(120000));
+            QVERIFY(exported.takeFirst().first().value<ExportOutcome>().ok);
+            QVERIFY(QFileInfo::exists(QDir(exportDir).filePath(QStringLiteral("ib_0002.png"))));
+            QVERIFY(!QFileInfo::exists(QDir(exportDir).filePath(QStringLiteral("ib_0001.png"))));
+            QVERIFY(QFileInfo::exists(QDir(exportDir).filePath(QStringLiteral("ib_0008.png"))));
+            choice.kind = ExportChoice::Kind::Apng;
+            choice.includeOriginals = true;
+            choice.destination = m_dir.filePath(QStringLiteral("preview.png"));
+            QVERIFY(w.startExport(choice));
+            QVERIFY(exported.wait(120000));
+            QVERIFY(exported.takeFirst().first().value<ExportOutcome>().ok);
+            QFile apng(choice.destination);
+            QVERIFY(apng.open(QIODevice::ReadOnly));
+            const QByteArray bytes = apng.readAll();
+            QVERIFY(bytes.startsWith("\x89PNG"));
+            QVERIFY(bytes.contains("acTL"));
+            // A 16-bit TIFF sequence, one file per drawing (holds not repeated).
+            choice.kind = ExportChoice::Kind::TiffSequence;
+            choice.destination = m_dir.filePath(QStringLiteral("tiff"));
+            choice.prefix = QStringLiteral("t");
+            choice.framePositionNumbers = false;
+            choice.followTiming = false;
+            QVERIFY(w.startExport(choice));
+            QVERIFY(exported.wait(120000));
+            QVERIFY(exported.takeFirst().first().value<ExportOutcome>().ok);
+            QVERIFY(QFileInfo::exists(QDir(choice.destination).filePath(QStringLiteral("t_0009.tif"))));
+            // The MP4 preview where this OpenCV can write one.
+            std::string why;
+            if (mp4ExportAvailable(&why)) {
+                choice.kind = ExportChoice::Kind::Mp4;
+                choice.destination = m_dir.filePath(QStringLiteral("preview.mp4"));
+                choice.followTiming = true;
+                QVERIFY(w.startExport(choice));
+                QVERIFY(exported.wait(120000));
+                const auto mp4 = exported.takeFirst().first().value<ExportOutcome>();
+                QVERIFY2(mp4.ok, qPrintable(mp4.message));
+                QVERIFY(QFileInfo(choice.destination).size() > 0);
+            } else {
+                qInfo("MP4 export not available here: %s", why.c_str());
+            }
+            // A range outside the result fails with a reason, writing nothing.
+            choice.kind = ExportChoice::Kind::PngSequence;
+            choice.destination = m_dir.filePath(QStringLiteral("range"));
+            choice.firstFrame = 50;
+            QVERIFY(w.startExport(choice));
+            QVERIFY(exported.wait(120000));
+            const auto bad = exported.takeFirst().first().value<ExportOutcome>();
+            QVERIFY(!bad.ok);
+            QVERIFY(!bad.message.isEmpty());
+            QVERIFY(QDir(choice.destination).entryList(QDir::Files).isEmpty());
+
+            // Closing during training stops it, saves the model, then closes.
+            panel->setTargetIterations(0);
+            const qint64 before = TrainingWorker::readCheckpoint(w.session().checkpointPath).iteration;
+            QTest::mouseClick(panel->startButton(), Qt::LeftButton);
+            QVERIFY(progress.wait(120000));
+            QVERIFY(!w.close()); // refused for now: it is saving
+            QVERIFY(w.isVisible());
+            QVERIFY(finished.wait(120000));
+            QTRY_VERIFY_WITH_TIMEOUT(!w.isVisible(), 10000);
+            QVERIFY(TrainingWorker::readCheckpoint(w.session().checkpointPath).iteration > before);
+        }
+        // Reopening the cut restores the session from the project file.
+        MainWindow again(testOptions());
+        again.show();
+        QVERIFY(openAndWait(again, m_cut));
+        QCOMPARE(again.session().factor(), 2);
+        QCOMPARE(again.session().availableGeneratedCount(), 4);
+        QVERIFY(again.showGenerated());
+        QCOMPARE(again.frameCount(), 9);
+        QCOMPARE(again.trainingPanel()->startButton()->text(), QStringLiteral("Continue"));
+        QVERIFY(again.trainingPanel()->plottedPoints() >= 0);
+        QVERIFY(QFileInfo::exists(again.session().projectFile));
+    }
+
+    void closingDuringTrainingAsks()
+    {
+        StudioOptions o = testOptions();
+        o.interactive = true;
+        auto w = std::make_unique<MainWindow>(o);
+        QVERIFY(showActive(*w));
+        QVERIFY(openAndWait(*w, m_cut));
+        w->trainingPanel()->setTargetIterations(0);
+        w->trainingPanel()->setDevice(QStringLiteral("cpu"));
+        QSignalSpy progress(w->findChild<TrainingWorker *>(), &TrainingWorker::progress);
+        QSignalSpy finished(w.get(), &MainWindow::trainingFinished);
+        w->startTraining();
+        QVERIFY(progress.wait(120000));
+        // The question comes up; answer it with the given button.
+        auto answer = [](const QString &button) {
+            QTimer::singleShot(200, [button] {
+                auto *box = qobject_cast<QMessageBox *>(QApplication::activeModalWidget());
+                QVERIFY(box);
+                QVERIFY(box->text().contains(QStringLiteral("save the model")));
+                for (QAbstractButton *b : box->buttons())
+                    if (b->text().remove(QLatin1Char('&')) == button) {
+                        b->click();
+                        return;
+                    }
+                QFAIL("no such button");
+            });
+        };
+        answer(QStringLiteral("Cancel"));
+        QVERIFY(!w->close());
+        QVERIFY(w->isVisible());
+        QVERIFY(w->trainingRunning()); // cancelled: it trains on
+        answer(QStringLiteral("Stop and Close"));
+        QVERIFY(!w->close()); // it closes once the model is saved
+        QVERIFY(finished.wait(120000));
+        QCOMPARE(finished.first().first().value<TrainingOutcome>().kind, TrainingOutcome::Kind::Stopped);
+        QTRY_VERIFY_WITH_TIMEOUT(!w->isVisible(), 10000);
+        QVERIFY(QFileInfo::exists(w->session().checkpointPath));
+    }
+
+    void readsTimingFromXdts()
+    {
+        // A folder with an .xdts: drawings 1, 2, 3 on twos, then an empty cel.
+        const QString cut = m_dir.filePath(QStringLiteral("c002"));
+        test::writeCut(cut.toStdString(), test::movingDisc(cv::Size(48, 32), 3, 6.0, 4));
+        QFile xdts(QDir(cut).filePath(QStringLiteral("c002.xdts")));
+        QVERIFY(xdts.open(QIODevice::WriteOnly));
+        xdts.write("exchangeDigitalTimeSheet Save Data\n"
+                   "{\"timeTables\":[{\"name\":\"c002\",\"duration\":8,\"fields\":[{\"fieldId\":0,\"tracks\":[{\"trackNo\":0,\"frames\":["
+                   "{\"frame\":0,\"data\":[{\"id\":0,\"values\":[\"1\"]}]},"
+                   "{\"frame\":2,\"data\":[{\"id\":0,\"values\":[\"2\"]}]},"
+                   "{\"frame\":4,\"data\":[{\"id\":0,\"values\":[\"3\"]}]},"
+                   "{\"frame\":6,\"data\":[{\"id\":0,\"values\":[\"SYMBOL_NULL_CELL\"]}]}]}]}],"
+                   "\"timeTableHeaders\":[{\"fieldId\":0,\"names\":[\"A\"]}]}],\"version\":5}\n");
+        xdts.close();
+        MainWindow w(testOptions());
+        w.show();
+        QVERIFY(openAndWait(w, cut));
+        QCOMPARE(w.frameCount(), 8);
+        QVERIFY(w.session().xdtsPath().endsWith(QStringLiteral("c002.xdts")));
+        QTest::mouseClick(w.timesheetView()->viewport(), Qt::LeftButton, {}, w.timesheetView()->cellRect(0, 3).center());
+        QCOMPARE(w.currentFrame(), 3);
+        QVERIFY(w.viewer()->caption().contains(QStringLiteral("2")));
+        w.setCurrentFrame(6);
+        QVERIFY(w.viewer()->caption().contains(tr("empty")));
+    }
+
+    void dropsAndBadFolders()
+    {
+        MainWindow w(testOptions());
+        QSignalSpy failed(&w, &MainWindow::openFailed);
+        w.openPath(m_dir.filePath(QStringLiteral("does-not-exist")));
+        QCOMPARE(failed.count(), 1);
+        const QString empty = m_dir.filePath(QStringLiteral("empty"));
+        QDir().mkpath(empty);
+        w.openPath(empty);
+        QVERIFY(failed.wait(20000));
+        QVERIFY(!w.session().isOpen());
+
+        // Dropping the cut folder opens it.
+        QSignalSpy opened(&w, &MainWindow::cutOpened);
+        QMimeData mime;
+        mime.setUrls({QUrl::fromLocalFile(m_cut)});
+        QVERIFY(showActive(w));
+        QDragEnterEvent enter(QPoint(100, 100), Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+        QApplication::sendEvent(&w, &enter);
+        QVERIFY(enter.isAccepted());
+        QDropEvent drop(QPointF(100, 100), Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+        QApplication::sendEvent(&w, &drop);
+        QVERIFY(opened.wait(30000));
+        QCOMPARE(w.session().drawingCount(), 5);
+    }
+
+    void remembersRecentCuts()
+    {
+        StudioOptions o = testOptions();
+        o.useSettings = true;
+        QSettings().remove(QStringLiteral("recentCuts"));
+        {
+            MainWindow w(o);
+            QVERIFY(openAndWait(w, m_cut));
+        }
+        const QStringList recent = QSettings().value(QStringLiteral("recentCuts")).toStringList();
+        QCOMPARE(recent.value(0), QFileInfo(m_cut).absoluteFilePath());
+        MainWindow again(o);
+        QMenu *menu = again.findChild<QMenu *>();
+        bool listed = false;
+        for (QMenu *m : again.findChildren<QMenu *>())
+            for (QAction *a : m->actions())
+                listed |= a->text().contains(QDir::toNativeSeparators(QFileInfo(m_cut).absoluteFilePath()));
+        QVERIFY(menu);
+        QVERIFY(listed);
+    }
+
+    void opensTheSampleCut()
+    {
+        const QString sample = MainWindow::findSampleCut();
+        if (sample.isEmpty() || QDir(sample).entryList({QStringLiteral("*.png")}).isEmpty())
+            QSKIP("resources/sample_cut is not there yet");
+        StudioOptions o = testOptions();
+        MainWindow w(o);
+        QSignalSpy opened(&w, &MainWindow::cutOpened);
+        w.openSampleCut();
+        QVERIFY(opened.wait(60000));
+        QVERIFY(w.session().drawingCount() >= 3);
+        // The sample is never written to: its project lives in the data folder.
+        QVERIFY(!w.session().projectFile.startsWith(sample));
+    }
+};
+
+QTEST_MAIN(TestMainWindow)
+#include "tst_mainwindow.moc"
