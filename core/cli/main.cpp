@@ -37,9 +37,13 @@ int main(int argc, char **argv)
     QCoreApplication::setApplicationName(QStringLiteral("inbetween"));
     QCoreApplication::setApplicationVersion(QStringLiteral(IB_VERSION));
 
-    QTranslator translator;
+    // Our catalogue is compiled in (translations/); Qt's own, for the option
+    // parser's "Usage:" and errors, comes from qt6-translations-l10n.
+    QTranslator translator, qtTranslator;
     if (translator.load(QLocale(), QStringLiteral("inbetween"), QStringLiteral("_"), QStringLiteral(":/i18n")))
         QCoreApplication::installTranslator(&translator);
+    if (qtTranslator.load(QLocale(), QStringLiteral("qtbase"), QStringLiteral("_"), QLibraryInfo::path(QLibraryInfo::TranslationsPath)))
+        QCoreApplication::installTranslator(&qtTranslator);
 
     QStringList args = QCoreApplication::arguments();
     args.removeFirst();
