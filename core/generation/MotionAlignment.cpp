@@ -2,24 +2,30 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include <algorithm>
+#include <cmath>
+
 namespace ib {
 
 namespace {
-cv::Mat flowInput(const cv::Mat &rgb)
+cv::Mat flowInput(const cv::Mat &rgb, double sigmaPerSide)
 {
     cv::Mat gray, blurred, out;
     cv::cvtColor(rgb, gray, cv::COLOR_RGB2GRAY);
-    // σ of a few pixels spreads thin lines into gradients DIS can follow;
-    // the blur is scaled with the drawing so scans and sprites behave alike.
-    const double sigma = std::max(1.5, std::min(rgb.cols, rgb.rows) / 200.0);
+    // The blur is scaled with the drawing so scans and sprites behave alike.
+    const double sigma = std::max(1.5, std::min(rgb.cols, rgb.rows) * sigmaPerSide);
     cv::GaussianBlur(gray, blurred, cv::Size(), sigma);
     blurred.convertTo(out, CV_8U, 255.0);
     return out;
 }
+
+// Blur σ as a fraction of the drawing's shorter side.
+double blurFor(DrawingMode mode) { return mode == DrawingMode::Scan ? 0.01 : 0.005; }
 } // namespace
 
-MotionAligner::MotionAligner()
-    : m_dis(cv::DISOpticalFlow::create(cv::DISOpticalFlow::PRESET_MEDIUM))
+MotionAligner::MotionAligner(DrawingMode mode)
+    : m_mode(mode == DrawingMode::Scan ? DrawingMode::Scan : DrawingMode::Cel),
+      m_dis(cv::DISOpticalFlow::create(cv::DISOpticalFlow::PRESET_MEDIUM))
 {
 }
 
@@ -29,7 +35,8 @@ cv::Mat MotionAligner::flow(const cv::Mat &from, const cv::Mat &to)
     if (std::min(from.cols, from.rows) < 32)
         return cv::Mat(from.size(), CV_32FC2, cv::Scalar::all(0));
     cv::Mat f;
-    m_dis->calc(flowInput(from), flowInput(to), f);
+    const double sigma = blurFor(m_mode);
+    m_dis->calc(flowInput(from, sigma), flowInput(to, sigma), f);
     return f;
 }
 
@@ -37,6 +44,8 @@ AlignedPair MotionAligner::alignTowardMiddle(const cv::Mat &first, const cv::Mat
 {
     const cv::Mat forward = flow(first, second);
     const cv::Mat backward = flow(second, first);
+    if (m_mode == DrawingMode::Scan)
+        return {splatInkByFlow(first, forward, 0.5), splatInkByFlow(second, backward, 0.5)};
     return {warpByFlow(first, forward, 0.5), warpByFlow(second, backward, 0.5)};
 }
 
@@ -53,6 +62,49 @@ cv::Mat warpByFlow(const cv::Mat &image, const cv::Mat &flow, double fraction)
     }
     cv::Mat out;
     cv::remap(image, out, map, cv::noArray(), cv::INTER_LINEAR, cv::BORDER_CONSTANT, cv::Scalar::all(1.0));
+    return out;
+}
+
+cv::Mat splatInkByFlow(const cv::Mat &image, const cv::Mat &flow, double fraction)
+{
+    CV_Assert(image.type() == CV_32FC3 && flow.type() == CV_32FC2 && flow.size() == image.size());
+    // Ink = 1 − value; the result keeps, per pixel, the most ink that lands there.
+    cv::Mat ink(image.size(), CV_32FC3, cv::Scalar::all(0));
+    constexpr float kMinimumInk = 1.0f / 255.0f;
+    constexpr float kMinimumCover = 0.2f;
+    const int W = image.cols, H = image.rows;
+    const float k = float(fraction);
+    for (int y = 0; y < H; ++y) {
+        const cv::Vec3f *src = image.ptr<cv::Vec3f>(y);
+        const cv::Vec2f *f = flow.ptr<cv::Vec2f>(y);
+        for (int x = 0; x < W; ++x) {
+            const cv::Vec3f v = src[x];
+            const cv::Vec3f a(1.f - v[0], 1.f - v[1], 1.f - v[2]);
+            if (std::max({a[0], a[1], a[2]}) < kMinimumInk)
+                continue;
+            const float tx = float(x) + k * f[x][0], ty = float(y) + k * f[x][1];
+            const int x0 = int(std::floor(tx)), y0 = int(std::floor(ty));
+            for (int dy = 0; dy <= 1; ++dy) {
+                const int yy = y0 + dy;
+                if (yy < 0 || yy >= H)
+                    continue;
+                const float wy = 1.f - std::abs(ty - float(yy));
+                cv::Vec3f *row = ink.ptr<cv::Vec3f>(yy);
+                for (int dx = 0; dx <= 1; ++dx) {
+                    const int xx = x0 + dx;
+                    if (xx < 0 || xx >= W)
+                        continue;
+                    const float wx = 1.f - std::abs(tx - float(xx));
+                    if (wx * wy <= kMinimumCover)
+                        continue;
+                    for (int c = 0; c < 3; ++c)
+                        row[xx][c] = std::max(row[xx][c], a[c]);
+                }
+            }
+        }
+    }
+    cv::Mat out;
+    cv::subtract(cv::Scalar::all(1.0), ink, out);
     return out;
 }
 

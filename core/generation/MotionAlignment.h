@@ -1,11 +1,23 @@
 #pragma once
-// Motion-aligned inputs: both drawings warped halfway toward each other
+// Motion-aligned inputs: both drawings moved halfway toward each other
 // along dense optical flow, so a network only has to learn the correction
 // (what flow gets wrong: occlusion, line weight, topology) instead of the
 // whole motion. An improvement over the paper measured in docs/quality.md;
 // the paper's presets feed the raw drawings.
 //
+// How a drawing is moved depends on what it is:
+// - Line art (scan mode) is forward-splatted: every ink pixel travels along
+//   the flow measured at that pixel. Backward warping samples the flow at
+//   the destination, which for a limb that moves further than its own width
+//   is the flow of the paper beside it, and smears or doubles the line.
+//   Splatting moves lines without stretching them, and paper stays exactly
+//   white where no ink lands.
+// - Painted cels (cel mode) are backward-warped (cv::remap): fills must stay
+//   closed, and a colour average of the two warps is the better estimate.
+//
 // Not thread-safe: owns a cv::DISOpticalFlow; use one instance per thread.
+
+#include "io/Cut.h"
 
 #include <opencv2/core.hpp>
 #include <opencv2/video/tracking.hpp>
@@ -19,22 +31,34 @@ struct AlignedPair {
 
 class MotionAligner {
 public:
-    MotionAligner();
+    explicit MotionAligner(DrawingMode mode = DrawingMode::Cel);
 
     // Flow from `from` to `to` (CV_32FC2): from(p) ≈ to(p + flow(p)).
     // Line art has texture only on its lines; the drawings are blurred first
     // so the flow is defined around lines too and follows strokes that move
-    // more than their own width.
+    // more than their own width. Line art gets a wider blur (σ = 1 % of the
+    // shorter side) than cels (0.5 %): measured on ../shared/data, the wider
+    // blur finds the large limb motions of run cycles (docs/quality.md).
     cv::Mat flow(const cv::Mat &from, const cv::Mat &to);
 
     AlignedPair alignTowardMiddle(const cv::Mat &first, const cv::Mat &second);
 
+    DrawingMode mode() const { return m_mode; }
+
 private:
+    DrawingMode m_mode;
     cv::Ptr<cv::DISOpticalFlow> m_dis;
 };
 
-// `image` sampled at x − fraction·flow(x); white outside.
+// `image` sampled at x − fraction·flow(x); white outside (backward warp).
 cv::Mat warpByFlow(const cv::Mat &image, const cv::Mat &flow, double fraction);
+
+// Forward splat of the ink of `image` (1 − value, per channel) along
+// fraction·flow(p) from each pixel p; each ink pixel lands on the up to four
+// pixels around its destination that it covers by more than a fifth
+// (bilinear weight), and where several land the darkest wins. Paper that
+// receives no ink stays white.
+cv::Mat splatInkByFlow(const cv::Mat &image, const cv::Mat &flow, double fraction);
 
 // Returns near-white paper to white and keeps lines as dark as the inputs:
 // grey values above `paperLevel` become 1, darker ones are stretched so that

@@ -12,7 +12,7 @@ NetworkInterpolator::NetworkInterpolator(InbetweenNet net, torch::Device device,
     : m_net(std::move(net)), m_device(device), m_precision(precision), m_tiling(tiling), m_options(options)
 {
     if (m_options.alignInputs)
-        m_aligner = std::make_unique<MotionAligner>();
+        m_aligner = std::make_unique<MotionAligner>(m_options.mode);
     m_tiling.tileSize = std::max(16, m_tiling.tileSize / 16 * 16);
     m_tiling.margin = std::max(0, m_tiling.margin / 16 * 16);
     m_net->eval();

@@ -120,7 +120,7 @@ NetOutput InbetweenNetImpl::forward(const torch::Tensor &first, const torch::Ten
     }
     if (!m_config.residual)
         return {x, lowStates.back()};
-    const torch::Tensor base = 0.5 * (first + second);
+    const torch::Tensor base = m_config.residualFromFirst ? first : 0.5 * (first + second);
     return {base + x, halfSize(base) + lowStates.back()};
 }
 

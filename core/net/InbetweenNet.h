@@ -23,6 +23,11 @@ struct NetworkConfig {
     // cross-fade of its inputs — with motion-aligned inputs, the optical-flow
     // inbetween — and every iteration refines it).
     bool residual = false;
+    // With `residual`: correct the first input instead of the mean. Used for
+    // line art with motion-aligned inputs, where the first input is a clean
+    // splatted drawing and the mean of two splats would double every line
+    // the flow does not align exactly.
+    bool residualFromFirst = false;
 };
 
 struct NetOutput {

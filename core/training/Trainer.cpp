@@ -99,13 +99,13 @@ int roundUp16(int v) { return (v + 15) / 16 * 16; }
 // each motion triplet's two outer drawings are replaced by their halfway
 // warps toward each other (computed once here, appended after the drawings).
 std::pair<std::shared_ptr<const std::vector<cv::Mat>>, std::vector<Triplet>>
-trainingImages(const std::shared_ptr<const std::vector<cv::Mat>> &drawings, bool alignInputs)
+trainingImages(const std::shared_ptr<const std::vector<cv::Mat>> &drawings, bool alignInputs, DrawingMode mode)
 {
     std::vector<Triplet> triplets = paperTriplets(int(drawings->size()));
     if (!alignInputs)
         return {drawings, triplets};
     auto images = std::make_shared<std::vector<cv::Mat>>(*drawings);
-    MotionAligner aligner;
+    MotionAligner aligner(mode);
     for (Triplet &t : triplets) {
         if (t.first == t.last)
             continue; // identity triplets are already aligned
@@ -161,6 +161,10 @@ Status runTraining(const TrainingRequest &request, TrainingControl &control, con
                                                   .arg(info.imageWidth).arg(info.imageHeight)
                                                   .arg(imageSize.width).arg(imageSize.height)));
             settings = info.settings; // a resumed run keeps its own settings
+        } else if (settings.alignInputs && settings.network.residual) {
+            // Line art is aligned by splatting (MotionAlignment.h): correct the
+            // first splat rather than the doubled mean of both.
+            settings.network.residualFromFirst = settings.mode == DrawingMode::Scan;
         }
         info.settings = settings;
         info.imageWidth = imageSize.width;
@@ -189,7 +193,7 @@ Status runTraining(const TrainingRequest &request, TrainingControl &control, con
         aug.rotationProbability = settings.rotationProbability;
         aug.crop = cv::Size(std::min(roundUp16(settings.cropWidth), roundUp16(imageSize.width)),
                             std::min(roundUp16(settings.cropHeight), roundUp16(imageSize.height)));
-        const auto prepared = trainingImages(request.drawings, settings.alignInputs);
+        const auto prepared = trainingImages(request.drawings, settings.alignInputs, settings.mode);
         const std::shared_ptr<const std::vector<cv::Mat>> images = prepared.first;
         const std::vector<Triplet> triplets = prepared.second;
         TripletSampler sampler(images, triplets, aug, settings.seed);

@@ -39,7 +39,10 @@ std::optional<TrainingSettings> presetSettings(const std::string &name)
         s.learningRate = 5e-4;
         s.translationRange = 6;
         s.alignInputs = true;
-        s.cleanOutput = true;
+        // The clean-up stage is off: measured on ../shared/data it turned the
+        // drawings' anti-aliased line edges to paper and raised the chamfer
+        // distance (docs/quality.md); splatted line art is on white already.
+        s.cleanOutput = false;
         s.network.residual = true;
         s.network.output = OutputActivation::Identity;
         s.checkpointIntervalSeconds = 60;
@@ -109,6 +112,7 @@ QJsonObject TrainingSettings::toJson() const
     o[QStringLiteral("checkpointIntervalSeconds")] = checkpointIntervalSeconds;
     o[QStringLiteral("alignInputs")] = alignInputs;
     o[QStringLiteral("residual")] = network.residual;
+    o[QStringLiteral("residualFromFirst")] = network.residualFromFirst;
     o[QStringLiteral("cleanOutput")] = cleanOutput;
     return o;
 }
@@ -157,7 +161,8 @@ std::optional<TrainingSettings> TrainingSettings::fromJson(const QJsonObject &o,
     if (!ok) return fail("seed");
     if (!number("checkpointIntervalSeconds", 1, 1e7, &s.checkpointIntervalSeconds)) return fail("checkpointIntervalSeconds");
     for (auto [key, field] : {std::pair{"alignInputs", &s.alignInputs}, std::pair{"cleanOutput", &s.cleanOutput},
-                               std::pair{"residual", &s.network.residual}}) {
+                               std::pair{"residual", &s.network.residual},
+                               std::pair{"residualFromFirst", &s.network.residualFromFirst}}) {
         const QJsonValue v = o.value(QLatin1String(key));
         if (v.isUndefined())
             continue; // written before the option existed: the paper's behaviour

@@ -1,6 +1,7 @@
 // Generation order (SPEC.md §5), file counts, frames.json, holds, tiling.
 #include "TestSupport.h"
 #include "generation/Generation.h"
+#include "generation/MotionAlignment.h"
 #include "generation/NetworkInterpolator.h"
 #include "io/ImageIo.h"
 
@@ -172,6 +173,51 @@ private Q_SLOTS:
         cv::Mat diff;
         cv::absdiff(w, t, diff);
         QVERIFY2(cv::mean(diff)[0] < 0.05, qPrintable(QString::number(cv::mean(diff)[0])));
+    }
+
+    // Forward splatting moves each ink pixel along the flow at that pixel.
+    // A black pixel at (2, 3) with flow (4, 2) and fraction 0.5 lands exactly
+    // on (4, 4); a grey one at (5, 1) with flow (1, 0) lands at x = 5.5 and
+    // covers (5, 1) and (6, 1) by one half each (> 1/5), so both get its ink.
+    // Every other pixel stays exactly white.
+    void splatMovesInkAlongFlow()
+    {
+        cv::Mat image(8, 8, CV_32FC3, cv::Scalar::all(1.0));
+        image.at<cv::Vec3f>(3, 2) = cv::Vec3f(0, 0, 0);
+        image.at<cv::Vec3f>(1, 5) = cv::Vec3f(0.4f, 0.4f, 0.4f);
+        cv::Mat flow(8, 8, CV_32FC2, cv::Scalar::all(0));
+        flow.at<cv::Vec2f>(3, 2) = cv::Vec2f(4, 2);
+        flow.at<cv::Vec2f>(1, 5) = cv::Vec2f(1, 0);
+        const cv::Mat out = splatInkByFlow(image, flow, 0.5);
+        for (int y = 0; y < 8; ++y) {
+            for (int x = 0; x < 8; ++x) {
+                float expected = 1.0f;
+                if (x == 4 && y == 4)
+                    expected = 0.0f;
+                if (y == 1 && (x == 5 || x == 6))
+                    expected = 0.4f;
+                QCOMPARE(out.at<cv::Vec3f>(y, x)[1], expected);
+            }
+        }
+    }
+
+    // Where two ink pixels land on one pixel the darker wins (no sum past
+    // black), and ink moved outside the drawing is dropped.
+    void splatKeepsDarkestAndDropsOutside()
+    {
+        cv::Mat image(4, 4, CV_32FC3, cv::Scalar::all(1.0));
+        image.at<cv::Vec3f>(0, 0) = cv::Vec3f(0.5f, 0.5f, 0.5f);
+        image.at<cv::Vec3f>(0, 2) = cv::Vec3f(0.2f, 0.2f, 0.2f);
+        image.at<cv::Vec3f>(3, 3) = cv::Vec3f(0, 0, 0);
+        cv::Mat flow(4, 4, CV_32FC2, cv::Scalar::all(0));
+        flow.at<cv::Vec2f>(0, 0) = cv::Vec2f(2, 0); // (0,0) → (1,0)
+        flow.at<cv::Vec2f>(0, 2) = cv::Vec2f(-2, 0); // (2,0) → (1,0)
+        flow.at<cv::Vec2f>(3, 3) = cv::Vec2f(10, 0); // leaves the drawing
+        const cv::Mat out = splatInkByFlow(image, flow, 0.5);
+        QCOMPARE(out.at<cv::Vec3f>(0, 1)[0], 0.2f);
+        QCOMPARE(out.at<cv::Vec3f>(0, 0)[0], 1.0f);
+        QCOMPARE(out.at<cv::Vec3f>(0, 2)[0], 1.0f);
+        QCOMPARE(out.at<cv::Vec3f>(3, 3)[0], 1.0f);
     }
 };
 

@@ -129,6 +129,22 @@ private Q_SLOTS:
         QVERIFY((out.low - 0.4f).abs().max().item<float>() < 1e-6f);
     }
 
+    // Residual from the first input: an untrained network returns the first
+    // input unchanged (0.2), whatever the second is.
+    void residualFromFirstStartsAtFirstInput()
+    {
+        NetworkConfig config;
+        config.shape.width = 0.125;
+        config.residual = true;
+        config.residualFromFirst = true;
+        config.output = OutputActivation::Identity;
+        InbetweenNet net(config);
+        torch::NoGradGuard noGrad;
+        const NetOutput out = net->forward(torch::full({1, 3, 32, 32}, 0.2f), torch::full({1, 3, 32, 32}, 0.6f));
+        QVERIFY((out.high - 0.2f).abs().max().item<float>() < 1e-6f);
+        QVERIFY((out.low - 0.2f).abs().max().item<float>() < 1e-6f);
+    }
+
     // He initialisation: weight std ≈ sqrt(2 / fan_in), biases zero.
     void heInitialisation()
     {
