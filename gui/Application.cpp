@@ -14,6 +14,7 @@
 #include <unistd.h>
 #include <QLibraryInfo>
 #include <QLocale>
+#include <QSettings>
 #include <QTranslator>
 
 namespace ib {
@@ -46,13 +47,19 @@ int runStudio(int argc, char **argv)
     QApplication::setApplicationName(QStringLiteral("inbetween-studio"));
     QApplication::setApplicationVersion(QStringLiteral(IB_VERSION));
     QApplication::setApplicationDisplayName(QStringLiteral("Inbetween Studio"));
+    QGuiApplication::setDesktopFileName(QStringLiteral("inbetween-studio"));
 
     // Translations: our catalogue is compiled in (translations/, shared with
     // the engine and the CLI); Qt's own comes from qt6-translations-l10n.
+    // The language follows the system unless Preferences names one (read
+    // once here, so a change there takes effect on the next start).
+    const QString language = QSettings().value(QLatin1String(kLanguageSetting)).toString();
+    const QLocale locale = language.isEmpty() ? QLocale() : QLocale(language);
+    QLocale::setDefault(locale);
     QTranslator qtTranslator, appTranslator;
-    if (appTranslator.load(QLocale(), QStringLiteral("inbetween"), QStringLiteral("_"), QStringLiteral(":/i18n")))
+    if (appTranslator.load(locale, QStringLiteral("inbetween"), QStringLiteral("_"), QStringLiteral(":/i18n")))
         QApplication::installTranslator(&appTranslator);
-    if (qtTranslator.load(QLocale(), QStringLiteral("qtbase"), QStringLiteral("_"), QLibraryInfo::path(QLibraryInfo::TranslationsPath)))
+    if (qtTranslator.load(locale, QStringLiteral("qtbase"), QStringLiteral("_"), QLibraryInfo::path(QLibraryInfo::TranslationsPath)))
         QApplication::installTranslator(&qtTranslator);
 
     QCommandLineParser parser;

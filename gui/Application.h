@@ -12,6 +12,10 @@
 
 namespace ib {
 
+// QSettings key of the interface language chosen in Preferences: "" follows
+// the system locale, otherwise a locale name ("en", "ja"). Read at start-up.
+inline constexpr const char kLanguageSetting[] = "language";
+
 // Physical cores − 1, at least 1.
 int defaultComputeThreads();
 

@@ -1,4 +1,5 @@
 #include "MainWindow.h"
+#include "Application.h"
 #include "ExportWorker.h"
 #include "FrameCache.h"
 #include "GenerationWorker.h"
@@ -18,6 +19,7 @@
 #include <QApplication>
 #include <QCloseEvent>
 #include <QColorDialog>
+#include <QComboBox>
 #include <QDialog>
 #include <QDialogButtonBox>
 #include <QDir>
@@ -1663,12 +1665,28 @@ void MainWindow::showPreferences()
     cache->setValue(int(m_cache->budget() >> 20));
     cache->setToolTip(tr("Memory for decoded frames around the playhead. A 1754×1240 frame takes about 8.3 MiB."));
     form->addRow(tr("Frame cache"), cache);
+    // Language names are shown in their own language, so whoever cannot read
+    // the current one still finds theirs.
+    auto *language = new QComboBox(&dialog);
+    language->addItem(tr("System default"), QString());
+    language->addItem(QStringLiteral("English"), QStringLiteral("en"));
+    language->addItem(QStringLiteral("日本語"), QStringLiteral("ja"));
+    const QString currentLanguage = QSettings().value(QLatin1String(kLanguageSetting)).toString();
+    language->setCurrentIndex(std::max(0, language->findData(currentLanguage)));
+    language->setToolTip(tr("Takes effect the next time the application starts."));
+    form->addRow(tr("Language"), language);
     auto *buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, &dialog);
     connect(buttons, &QDialogButtonBox::accepted, &dialog, &QDialog::accept);
     connect(buttons, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
     form->addRow(buttons);
-    if (dialog.exec() == QDialog::Accepted)
-        setCacheBudget(qint64(cache->value()) << 20);
+    if (dialog.exec() != QDialog::Accepted)
+        return;
+    setCacheBudget(qint64(cache->value()) << 20);
+    const QString chosen = language->currentData().toString();
+    if (m_options.useSettings && chosen != currentLanguage) {
+        QSettings().setValue(QLatin1String(kLanguageSetting), chosen);
+        setStatus(tr("The language changes the next time Inbetween Studio starts."));
+    }
 }
 
 void MainWindow::closeEvent(QCloseEvent *event)
