@@ -59,7 +59,7 @@ bool GenerationWorker::start(const GenerationJob &job)
             TilingSettings tiling;
             tiling.tileSize = std::max(64, job.tileSize / 16 * 16);
             NetworkInterpolator interpolator(*net, *device, checkpoint->info().settings.precision, tiling,
-                                             InferenceOptions::from(checkpoint->info().settings));
+                                             InferenceOptions::from(checkpoint->info().settings, checkpoint->info().refinementAccepted));
             GenerationRequest request;
             request.factor = job.factor;
             request.outputFolder = job.outputFolder.toStdString();

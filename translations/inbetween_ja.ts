@@ -717,6 +717,14 @@ Run &apos;inbetween COMMAND --help&apos; for the options of a command.</source>
         <source>the task is no longer running (Slurm: %1); it continues from iteration %2 when it runs again</source>
         <translation>タスクはもう動いていません（Slurm: %1）。次に実行すると反復 %2 から続けます</translation>
     </message>
+    <message>
+        <source>; the network&apos;s correction is used (%1 against %2 for the aligned drawings on the cut&apos;s own triplets)</source>
+        <translation>。ネットワークの補正を使用（カット自身の3枚組で %1、位置合わせした動画のみでは %2）</translation>
+    </message>
+    <message>
+        <source>; the network&apos;s correction is not used: it scored %1 against %2 for the aligned drawings on the cut&apos;s own triplets</source>
+        <translation>。ネットワークの補正は使用しません：カット自身の3枚組で %1（位置合わせした動画のみでは %2）</translation>
+    </message>
 </context>
 <context>
     <name>Cut</name>
@@ -1345,6 +1353,22 @@ Run &apos;inbetween COMMAND --help&apos; for the options of a command.</source>
     <message>
         <source>Training ran out of memory; use a smaller preset or crop</source>
         <translation>学習中にメモリが足りなくなりました。小さいプリセットか切り出しサイズにしてください</translation>
+    </message>
+    <message>
+        <source>Motion for this cut: %1 (picked on its own drawings)</source>
+        <translation>このカットの動き：%1（カット自身の動画から選択）</translation>
+    </message>
+    <message>
+        <source>flow on drawings blurred by %1 % of their size</source>
+        <translation>画像サイズの %1 % でぼかした動画のオプティカルフロー</translation>
+    </message>
+    <message>
+        <source>flow on distance to the lines</source>
+        <translation>線までの距離によるオプティカルフロー</translation>
+    </message>
+    <message>
+        <source>none (drawings held)</source>
+        <translation>なし（止め）</translation>
     </message>
 </context>
 <context>
@@ -2125,6 +2149,22 @@ Run &apos;inbetween COMMAND --help&apos; for the options of a command.</source>
         <translation>
             <numerusform>×%1 の結果を表示しています（生成したフレーム %n 枚）</numerusform>
         </translation>
+    </message>
+    <message>
+        <source>System default</source>
+        <translation>システムの設定に従う</translation>
+    </message>
+    <message>
+        <source>Takes effect the next time the application starts.</source>
+        <translation>次回の起動時に反映されます。</translation>
+    </message>
+    <message>
+        <source>Language</source>
+        <translation>言語</translation>
+    </message>
+    <message>
+        <source>The language changes the next time Inbetween Studio starts.</source>
+        <translation>言語は中割りスタジオの次回起動時に切り替わります。</translation>
     </message>
 </context>
 <context>

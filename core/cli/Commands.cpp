@@ -218,7 +218,7 @@ int runGenerate(const QStringList &arguments)
         printError(TrainText::tr("Note: the model was trained on %1×%2 drawings; this cut is %3×%4")
                        .arg(info.imageWidth).arg(info.imageHeight).arg(cut->size().width).arg(cut->size().height));
 
-    NetworkInterpolator interpolator(*net, *dev, prec, tiling, InferenceOptions::from(info.settings));
+    NetworkInterpolator interpolator(*net, *dev, prec, tiling, InferenceOptions::from(info.settings, info.refinementAccepted));
     GenerationRequest request;
     request.factor = f;
     request.outputFolder = parser.value(out).toStdString();

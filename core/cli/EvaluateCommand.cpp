@@ -48,6 +48,8 @@ struct TrainedModel {
     std::unique_ptr<Interpolator> interpolator;
     double trainingSeconds = 0; // wall time of the training run
     int64_t iterations = 0;
+    bool refinementAccepted = true; // see CheckpointInfo
+    double refinementScore = -1, baseScore = -1;
     QString description;        // one line for the report
 };
 
@@ -114,7 +116,7 @@ Result<TrainedModel> trainModelForEvaluation(const std::vector<cv::Mat> &cutDraw
 
     TrainedModel model;
     model.interpolator = std::make_unique<NetworkInterpolator>(*net, options.device, options.settings.precision, TilingSettings{},
-                                                                InferenceOptions::from(checkpoint->info().settings));
+                                                                InferenceOptions::from(checkpoint->info().settings, checkpoint->info().refinementAccepted));
     model.trainingSeconds = seconds;
     model.iterations = checkpoint->info().iteration;
     model.description = EvalText::tr("preset %1 (%2 mode, %3), %4 iterations in %5 s on %6")
@@ -123,6 +125,17 @@ Result<TrainedModel> trainModelForEvaluation(const std::vector<cv::Mat> &cutDraw
                                  QString::fromLatin1(precisionName(options.settings.precision)))
                             .arg(model.iterations).arg(seconds, 0, 'f', 0)
                             .arg(QString::fromStdString(options.device.str()));
+    const CheckpointInfo &info = checkpoint->info();
+    if (info.refinementScore >= 0) {
+        model.refinementAccepted = info.refinementAccepted;
+        model.refinementScore = info.refinementScore;
+        model.baseScore = info.baseScore;
+        model.description += info.refinementAccepted
+            ? EvalText::tr("; the network's correction is used (%1 against %2 for the aligned drawings on the cut's own triplets)")
+                  .arg(info.refinementScore, 0, 'g', 4).arg(info.baseScore, 0, 'g', 4)
+            : EvalText::tr("; the network's correction is not used: it scored %1 against %2 for the aligned drawings on the cut's own triplets")
+                  .arg(info.refinementScore, 0, 'g', 4).arg(info.baseScore, 0, 'g', 4);
+    }
     return model;
 }
 
@@ -396,6 +409,11 @@ int runEvaluate(const QStringList &arguments)
             training[QStringLiteral("minutes_budget")] = trainMinutes;
             training[QStringLiteral("seconds")] = model->trainingSeconds;
             training[QStringLiteral("iterations")] = double(model->iterations);
+            if (model->refinementScore >= 0) {
+                training[QStringLiteral("refinementAccepted")] = model->refinementAccepted;
+                training[QStringLiteral("refinementScore")] = model->refinementScore;
+                training[QStringLiteral("baseScore")] = model->baseScore;
+            }
             training[QStringLiteral("device")] = QString::fromStdString(dev->str());
         }
         root[QStringLiteral("training")] = training;

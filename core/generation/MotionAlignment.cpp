@@ -1,4 +1,5 @@
 #include "generation/MotionAlignment.h"
+#include "evaluation/Metrics.h"
 
 #include <opencv2/imgproc.hpp>
 
@@ -8,7 +9,7 @@
 namespace ib {
 
 namespace {
-cv::Mat flowInput(const cv::Mat &rgb, double sigmaPerSide)
+cv::Mat blurredGray(const cv::Mat &rgb, double sigmaPerSide)
 {
     cv::Mat gray, blurred, out;
     cv::cvtColor(rgb, gray, cv::COLOR_RGB2GRAY);
@@ -19,24 +20,62 @@ cv::Mat flowInput(const cv::Mat &rgb, double sigmaPerSide)
     return out;
 }
 
-// Blur σ as a fraction of the drawing's shorter side.
-double blurFor(DrawingMode mode) { return mode == DrawingMode::Scan ? 0.01 : 0.005; }
+// Distance to the nearest line pixel (gray < 0.9), as 8-bit brightness that
+// falls from 255 on a line to 0 at `reach` (8 % of the shorter side): a
+// smooth landscape around every stroke that DIS can descend from far away.
+cv::Mat distanceField(const cv::Mat &rgb)
+{
+    cv::Mat gray, paper, distance, out;
+    cv::cvtColor(rgb, gray, cv::COLOR_RGB2GRAY);
+    cv::compare(gray, 0.9, paper, cv::CMP_GE);
+    cv::distanceTransform(paper, distance, cv::DIST_L2, 5);
+    const double reach = std::max(4.0, 0.08 * std::min(rgb.cols, rgb.rows));
+    distance.convertTo(out, CV_8U, -255.0 / reach, 255.0);
+    return out;
+}
 } // namespace
 
-MotionAligner::MotionAligner(DrawingMode mode)
-    : m_mode(mode == DrawingMode::Scan ? DrawingMode::Scan : DrawingMode::Cel),
+const char *motionFlowName(MotionFlow f)
+{
+    switch (f) {
+    case MotionFlow::Blur: return "blur";
+    case MotionFlow::DistanceField: return "distance";
+    case MotionFlow::Hold: return "hold";
+    }
+    return "blur";
+}
+
+bool parseMotionFlow(const std::string &name, MotionFlow *out)
+{
+    for (MotionFlow f : {MotionFlow::Blur, MotionFlow::DistanceField, MotionFlow::Hold}) {
+        if (name == motionFlowName(f)) {
+            *out = f;
+            return true;
+        }
+    }
+    return false;
+}
+
+double MotionAligner::defaultBlur(DrawingMode mode) { return mode == DrawingMode::Scan ? 0.01 : 0.005; }
+
+MotionAligner::MotionAligner(DrawingMode mode, MotionSettings motion)
+    : m_mode(mode == DrawingMode::Scan ? DrawingMode::Scan : DrawingMode::Cel), m_motion(motion),
       m_dis(cv::DISOpticalFlow::create(cv::DISOpticalFlow::PRESET_MEDIUM))
 {
+    if (m_motion.blur <= 0)
+        m_motion.blur = defaultBlur(m_mode);
 }
 
 cv::Mat MotionAligner::flow(const cv::Mat &from, const cv::Mat &to)
 {
     CV_Assert(from.size() == to.size());
-    if (std::min(from.cols, from.rows) < 32)
+    if (std::min(from.cols, from.rows) < 32 || m_motion.flow == MotionFlow::Hold)
         return cv::Mat(from.size(), CV_32FC2, cv::Scalar::all(0));
     cv::Mat f;
-    const double sigma = blurFor(m_mode);
-    m_dis->calc(flowInput(from, sigma), flowInput(to, sigma), f);
+    if (m_motion.flow == MotionFlow::DistanceField)
+        m_dis->calc(distanceField(from), distanceField(to), f);
+    else
+        m_dis->calc(blurredGray(from, m_motion.blur), blurredGray(to, m_motion.blur), f);
     return f;
 }
 
@@ -47,6 +86,52 @@ AlignedPair MotionAligner::alignTowardMiddle(const cv::Mat &first, const cv::Mat
     if (m_mode == DrawingMode::Scan)
         return {splatInkByFlow(first, forward, 0.5), splatInkByFlow(second, backward, 0.5)};
     return {warpByFlow(first, forward, 0.5), warpByFlow(second, backward, 0.5)};
+}
+
+MotionSettings calibrateMotion(const std::vector<cv::Mat> &drawings, DrawingMode mode)
+{
+    constexpr size_t kMaxTriplets = 6;
+    constexpr double kSwitchMargin = 0.95;
+    std::vector<MotionSettings> candidates;
+    if (mode == DrawingMode::Scan)
+        candidates = {{MotionFlow::Blur, 0.01}, {MotionFlow::Blur, 0.02}, {MotionFlow::DistanceField, 0}, {MotionFlow::Hold, 0}};
+    else
+        candidates = {{MotionFlow::Blur, 0.005}, {MotionFlow::Blur, 0.01}, {MotionFlow::Hold, 0}};
+
+    std::vector<size_t> starts;
+    for (size_t i = 0; i + 2 < drawings.size(); ++i)
+        if (cv::norm(drawings[i], drawings[i + 2], cv::NORM_INF) > 0)
+            starts.push_back(i);
+    if (starts.empty())
+        return candidates.front();
+    const size_t n = std::min(kMaxTriplets, starts.size());
+
+    double defaultScore = 0, bestScore = 0;
+    size_t best = 0;
+    for (size_t c = 0; c < candidates.size(); ++c) {
+        MotionAligner aligner(mode, candidates[c]);
+        double score = 0;
+        for (size_t k = 0; k < n; ++k) {
+            const size_t i = starts[k * starts.size() / n];
+            const AlignedPair pair = aligner.alignTowardMiddle(drawings[i], drawings[i + 2]);
+            const cv::Mat &target = drawings[i + 1];
+            if (mode == DrawingMode::Scan) {
+                score += chamferTerms(pair.first, target, kLineThreshold).chamfer();
+            } else {
+                cv::Mat mean, diff;
+                cv::addWeighted(pair.first, 0.5, pair.second, 0.5, 0.0, mean);
+                cv::subtract(mean, target, diff, cv::noArray(), CV_64F);
+                score += diff.dot(diff);
+            }
+        }
+        if (c == 0) {
+            defaultScore = bestScore = score;
+        } else if (score < bestScore) {
+            bestScore = score;
+            best = c;
+        }
+    }
+    return bestScore < kSwitchMargin * defaultScore ? candidates[best] : candidates.front();
 }
 
 cv::Mat warpByFlow(const cv::Mat &image, const cv::Mat &flow, double fraction)

@@ -22,7 +22,24 @@
 #include <opencv2/core.hpp>
 #include <opencv2/video/tracking.hpp>
 
+#include <string>
+#include <vector>
+
 namespace ib {
+
+// What the flow is measured on, chosen per cut by calibrateMotion().
+enum class MotionFlow {
+    Blur,          // the drawings' gray blurred by σ = blur × shorter side
+    DistanceField, // line art: distance to the nearest line (follows strokes far)
+    Hold,          // no motion: the drawings are not moved
+};
+const char *motionFlowName(MotionFlow f);
+bool parseMotionFlow(const std::string &name, MotionFlow *out);
+
+struct MotionSettings {
+    MotionFlow flow = MotionFlow::Blur;
+    double blur = 0; // fraction of the shorter side; 0: the mode's default
+};
 
 struct AlignedPair {
     cv::Mat first;   // first drawing moved halfway toward the second
@@ -31,7 +48,7 @@ struct AlignedPair {
 
 class MotionAligner {
 public:
-    explicit MotionAligner(DrawingMode mode = DrawingMode::Cel);
+    explicit MotionAligner(DrawingMode mode = DrawingMode::Cel, MotionSettings motion = {});
 
     // Flow from `from` to `to` (CV_32FC2): from(p) ≈ to(p + flow(p)).
     // Line art has texture only on its lines; the drawings are blurred first
@@ -45,10 +62,25 @@ public:
 
     DrawingMode mode() const { return m_mode; }
 
+    // Default blur per mode: line art 1 % of the shorter side, cels 0.5 %.
+    static double defaultBlur(DrawingMode mode);
+
 private:
     DrawingMode m_mode;
+    MotionSettings m_motion;
     cv::Ptr<cv::DISOpticalFlow> m_dis;
 };
+
+// Picks the motion settings for one cut from its own drawings: every
+// candidate moves the outer drawings of the cut's triplets (f_i, f_i+1,
+// f_i+2; holds skipped, at most six spread over the cut) to the middle, and
+// the one closest to the real middle drawing wins — chamfer distance for
+// line art, squared error of the two warps' mean for cels. The default
+// (blur) is kept unless another is more than 5 % better, so a cut whose
+// triplets do not tell them apart keeps the default. Candidates: line art
+// blur 1 %, blur 2 %, distance field, hold; cels blur 0.5 %, 1 %, hold.
+// With fewer than three distinct drawings the default is returned.
+MotionSettings calibrateMotion(const std::vector<cv::Mat> &drawings, DrawingMode mode);
 
 // `image` sampled at x − fraction·flow(x); white outside (backward warp).
 cv::Mat warpByFlow(const cv::Mat &image, const cv::Mat &flow, double fraction);

@@ -12,7 +12,7 @@ NetworkInterpolator::NetworkInterpolator(InbetweenNet net, torch::Device device,
     : m_net(std::move(net)), m_device(device), m_precision(precision), m_tiling(tiling), m_options(options)
 {
     if (m_options.alignInputs)
-        m_aligner = std::make_unique<MotionAligner>(m_options.mode);
+        m_aligner = std::make_unique<MotionAligner>(m_options.mode, m_options.motion);
     m_tiling.tileSize = std::max(16, m_tiling.tileSize / 16 * 16);
     m_tiling.margin = std::max(0, m_tiling.margin / 16 * 16);
     m_net->eval();
@@ -53,11 +53,22 @@ cv::Mat featherMask(cv::Size size, int margin, bool left, bool top, bool right, 
 
 NetworkInterpolator::~NetworkInterpolator() = default;
 
+cv::Mat NetworkInterpolator::residualBase(const NetworkConfig &config, const cv::Mat &first, const cv::Mat &second)
+{
+    if (config.residualFromFirst)
+        return first.clone();
+    cv::Mat mean;
+    cv::addWeighted(first, 0.5, second, 0.5, 0.0, mean);
+    return mean;
+}
+
 cv::Mat NetworkInterpolator::interpolate(const cv::Mat &first, const cv::Mat &second)
 {
     cv::Mat out;
     if (m_aligner) {
         const AlignedPair aligned = m_aligner->alignTowardMiddle(first, second);
+        if (!m_options.applyNetwork)
+            return residualBase(m_net->config(), aligned.first, aligned.second);
         out = runTiled(aligned.first, aligned.second);
     } else {
         out = runTiled(first, second);

@@ -21,7 +21,14 @@ struct InferenceOptions {
     bool alignInputs = false;
     bool cleanOutput = false;
     DrawingMode mode = DrawingMode::Scan;
-    static InferenceOptions from(const TrainingSettings &s) { return {s.alignInputs, s.cleanOutput, s.mode}; }
+    // With aligned inputs and a residual network: false returns the aligned
+    // drawings the network would correct (see CheckpointInfo::refinementAccepted).
+    bool applyNetwork = true;
+    MotionSettings motion;
+    static InferenceOptions from(const TrainingSettings &s, bool refinementAccepted = true)
+    {
+        return {s.alignInputs, s.cleanOutput, s.mode, refinementAccepted || !(s.alignInputs && s.network.residual), s.motion};
+    }
 };
 
 class MotionAligner;
@@ -34,6 +41,10 @@ public:
 
     cv::Mat interpolate(const cv::Mat &first, const cv::Mat &second) override;
     std::string name() const override { return "model"; }
+
+    // The network's base for already aligned drawings: the first one for a
+    // residual-from-first network, otherwise the mean of both.
+    static cv::Mat residualBase(const NetworkConfig &config, const cv::Mat &first, const cv::Mat &second);
 
 private:
     cv::Mat runPadded(const cv::Mat &first, const cv::Mat &second);

@@ -38,6 +38,9 @@ Status saveCheckpoint(const std::filesystem::path &path, InbetweenNet &net, torc
         archive.write("imageWidth", c10::IValue(int64_t(info.imageWidth)));
         archive.write("imageHeight", c10::IValue(int64_t(info.imageHeight)));
         archive.write("lossHistory", torch::tensor(info.lossHistory.empty() ? std::vector<float>{} : info.lossHistory));
+        archive.write("refinementAccepted", c10::IValue(info.refinementAccepted));
+        archive.write("refinementScore", c10::IValue(info.refinementScore));
+        archive.write("baseScore", c10::IValue(info.baseScore));
         torch::serialize::OutputArchive model;
         // Weights are stored on the CPU so a GPU-trained model opens anywhere.
         for (const auto &p : net->named_parameters())
@@ -112,6 +115,13 @@ Result<Checkpoint> Checkpoint::read(const std::filesystem::path &path)
         c.m_archive->read("lossHistory", history);
         history = history.to(torch::kFloat32).contiguous();
         c.m_info.lossHistory.assign(history.data_ptr<float>(), history.data_ptr<float>() + history.numel());
+        // Written since the refinement check exists; older files keep the network.
+        if (c.m_archive->try_read("refinementAccepted", v) && v.isBool())
+            c.m_info.refinementAccepted = v.toBool();
+        if (c.m_archive->try_read("refinementScore", v) && v.isDouble())
+            c.m_info.refinementScore = v.toDouble();
+        if (c.m_archive->try_read("baseScore", v) && v.isDouble())
+            c.m_info.baseScore = v.toDouble();
     } catch (const std::exception &) {
         return Status::badInput(toStd(CheckpointText::tr("%1 is missing parts of a model file").arg(name)));
     }

@@ -27,6 +27,14 @@ struct CheckpointInfo {
     int imageWidth = 0;   // size of the drawings it was trained on
     int imageHeight = 0;
     std::vector<float> lossHistory; // one entry per logged interval
+    // Residual networks on motion-aligned inputs only: whether the trained
+    // correction makes the cut's own inbetweens better than the aligned
+    // drawings it corrects, checked at each checkpoint (Trainer.cpp). When it
+    // does not, generation returns the aligned drawings (the network's base).
+    // Always true for the paper's presets.
+    bool refinementAccepted = true;
+    double refinementScore = -1; // the check's figures (chamfer ×1e5 or MSE), −1: not checked
+    double baseScore = -1;
 };
 
 Status saveCheckpoint(const std::filesystem::path &path, InbetweenNet &net, torch::optim::Optimizer *optimizer,

@@ -1,7 +1,9 @@
 #include "training/Trainer.h"
 #include "net/TensorImage.h"
 #include "training/Augmentation.h"
+#include "evaluation/Metrics.h"
 #include "generation/MotionAlignment.h"
+#include "generation/NetworkInterpolator.h"
 #include "training/Loss.h"
 #include "training/Precision.h"
 #include "util/Text.h"
@@ -99,13 +101,13 @@ int roundUp16(int v) { return (v + 15) / 16 * 16; }
 // each motion triplet's two outer drawings are replaced by their halfway
 // warps toward each other (computed once here, appended after the drawings).
 std::pair<std::shared_ptr<const std::vector<cv::Mat>>, std::vector<Triplet>>
-trainingImages(const std::shared_ptr<const std::vector<cv::Mat>> &drawings, bool alignInputs, DrawingMode mode)
+trainingImages(const std::shared_ptr<const std::vector<cv::Mat>> &drawings, const TrainingSettings &settings)
 {
     std::vector<Triplet> triplets = paperTriplets(int(drawings->size()));
-    if (!alignInputs)
+    if (!settings.alignInputs)
         return {drawings, triplets};
     auto images = std::make_shared<std::vector<cv::Mat>>(*drawings);
-    MotionAligner aligner(mode);
+    MotionAligner aligner(settings.mode, settings.motion);
     for (Triplet &t : triplets) {
         if (t.first == t.last)
             continue; // identity triplets are already aligned
@@ -118,6 +120,43 @@ trainingImages(const std::shared_ptr<const std::vector<cv::Mat>> &drawings, bool
     return {images, triplets};
 }
 } // namespace
+
+RefinementCheck checkRefinement(InbetweenNet &net, const std::vector<cv::Mat> &images, const std::vector<Triplet> &triplets,
+                                const TrainingSettings &settings, torch::Device device)
+{
+    constexpr size_t kMaxChecked = 4;
+    std::vector<Triplet> motion;
+    for (const Triplet &t : triplets)
+        if (t.first != t.last)
+            motion.push_back(t);
+    RefinementCheck check;
+    if (motion.empty())
+        return check;
+    InferenceOptions options;
+    options.mode = settings.mode; // the images are aligned already
+    NetworkInterpolator model(net, device, settings.precision, TilingSettings{}, options);
+    const size_t n = std::min(kMaxChecked, motion.size());
+    auto score = [&](const cv::Mat &predicted, const cv::Mat &target) {
+        if (settings.mode == DrawingMode::Scan)
+            return chamferTerms(predicted, target, kLineThreshold).chamfer() * kChamferScale;
+        cv::Mat diff;
+        cv::subtract(predicted, target, diff, cv::noArray(), CV_64F);
+        return diff.dot(diff) / double(diff.total() * size_t(diff.channels()));
+    };
+    for (size_t i = 0; i < n; ++i) {
+        const Triplet &t = motion[i * motion.size() / n];
+        const cv::Mat &first = images[size_t(t.first)], &second = images[size_t(t.last)], &target = images[size_t(t.middle)];
+        cv::Mat predicted = model.interpolate(first, second);
+        cv::min(cv::max(predicted, 0.0), 1.0, predicted);
+        check.network += score(predicted, target);
+        check.base += score(NetworkInterpolator::residualBase(net->config(), first, second), target);
+    }
+    check.network /= double(n);
+    check.base /= double(n);
+    check.accepted = check.network < check.base;
+    net->train();
+    return check;
+}
 
 bool TrainingControl::waitWhilePaused()
 {
@@ -166,6 +205,14 @@ Status runTraining(const TrainingRequest &request, TrainingControl &control, con
             // first splat rather than the doubled mean of both.
             settings.network.residualFromFirst = settings.mode == DrawingMode::Scan;
         }
+        if (!resumeFrom && settings.alignInputs) {
+            settings.motion = calibrateMotion(*request.drawings, settings.mode);
+            note(TrainerText::tr("Motion for this cut: %1 (picked on its own drawings)")
+                     .arg(settings.motion.flow == MotionFlow::Blur
+                              ? TrainerText::tr("flow on drawings blurred by %1 % of their size").arg(settings.motion.blur * 100, 0, 'g', 2)
+                              : settings.motion.flow == MotionFlow::DistanceField ? TrainerText::tr("flow on distance to the lines")
+                                                                                   : TrainerText::tr("none (drawings held)")));
+        }
         info.settings = settings;
         info.imageWidth = imageSize.width;
         info.imageHeight = imageSize.height;
@@ -193,7 +240,7 @@ Status runTraining(const TrainingRequest &request, TrainingControl &control, con
         aug.rotationProbability = settings.rotationProbability;
         aug.crop = cv::Size(std::min(roundUp16(settings.cropWidth), roundUp16(imageSize.width)),
                             std::min(roundUp16(settings.cropHeight), roundUp16(imageSize.height)));
-        const auto prepared = trainingImages(request.drawings, settings.alignInputs, settings.mode);
+        const auto prepared = trainingImages(request.drawings, settings);
         const std::shared_ptr<const std::vector<cv::Mat>> images = prepared.first;
         const std::vector<Triplet> triplets = prepared.second;
         TripletSampler sampler(images, triplets, aug, settings.seed);
@@ -236,6 +283,12 @@ Status runTraining(const TrainingRequest &request, TrainingControl &control, con
             if (request.checkpointPath.empty())
                 return Status::success();
             info.trainedSeconds = trainedBefore + elapsed();
+            if (settings.alignInputs && settings.network.residual) {
+                const RefinementCheck check = checkRefinement(net, *images, triplets, settings, request.device);
+                info.refinementAccepted = check.accepted;
+                info.refinementScore = check.network;
+                info.baseScore = check.base;
+            }
             Status s = saveCheckpoint(request.checkpointPath, net, &optimizer, info);
             if (s.ok()) {
                 savedIteration = info.iteration;

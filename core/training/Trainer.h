@@ -7,6 +7,7 @@
 // references into the trainer's state, and must not block for long.
 
 #include "io/Cut.h"
+#include "training/Augmentation.h"
 #include "training/Checkpoint.h"
 #include "training/TrainingSettings.h"
 #include "util/Status.h"
@@ -77,6 +78,23 @@ private:
 // checkpointing on the way and at the end. Returns Ok when it stopped
 // because of a limit or a request, an error status otherwise.
 Status runTraining(const TrainingRequest &request, TrainingControl &control, const TrainingCallbacks &callbacks);
+
+// The refinement check (CheckpointInfo::refinementAccepted): the network's
+// output against its own base on the cut's motion triplets, whole drawings
+// without augmentation, scored as inbetweens are judged: chamfer distance at
+// the line threshold for line art, squared error for cels. The network is
+// trained on these very triplets, so this can only reject a correction that
+// does not even help where it was learned (minutes of training on a CPU
+// blur line art into grey haze, which a squared loss tolerates and a line
+// measure does not); it is no evidence that an accepted one generalises.
+// At most four triplets, spread over the cut, keep it to seconds. `images`
+// and `triplets` are what the sampler draws from (aligned already).
+struct RefinementCheck {
+    bool accepted = true;       // network < base
+    double network = 0, base = 0; // mean scores, lower is better
+};
+RefinementCheck checkRefinement(InbetweenNet &net, const std::vector<cv::Mat> &images, const std::vector<Triplet> &triplets,
+                                const TrainingSettings &settings, torch::Device device);
 
 // Owns a training thread. Destroying it requests a stop and joins.
 class Trainer {

@@ -114,6 +114,8 @@ QJsonObject TrainingSettings::toJson() const
     o[QStringLiteral("residual")] = network.residual;
     o[QStringLiteral("residualFromFirst")] = network.residualFromFirst;
     o[QStringLiteral("cleanOutput")] = cleanOutput;
+    o[QStringLiteral("motionFlow")] = QString::fromLatin1(motionFlowName(motion.flow));
+    o[QStringLiteral("motionBlur")] = motion.blur;
     return o;
 }
 
@@ -170,6 +172,12 @@ std::optional<TrainingSettings> TrainingSettings::fromJson(const QJsonObject &o,
             return fail(key);
         *field = v.toBool();
     }
+    // Both written since per-cut calibration; older files use the defaults.
+    if (o.contains(QStringLiteral("motionFlow"))
+        && !parseMotionFlow(o.value(QStringLiteral("motionFlow")).toString().toStdString(), &s.motion.flow))
+        return fail("motionFlow");
+    if (o.contains(QStringLiteral("motionBlur")) && !number("motionBlur", 0, 1, &s.motion.blur))
+        return fail("motionBlur");
     return s;
 }
 

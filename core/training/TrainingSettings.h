@@ -2,6 +2,7 @@
 // Everything that defines a training run, as a plain value. Presets are the
 // paper's settings (SPEC.md §6) plus `quick` for a small CPU.
 
+#include "generation/MotionAlignment.h"
 #include "io/Cut.h"
 #include "net/InbetweenNet.h"
 
@@ -33,6 +34,9 @@ struct TrainingSettings {
     // Improvements over the paper (off in the paper's presets, see docs/quality.md):
     bool alignInputs = false;  // feed drawings warped halfway along optical flow
     bool cleanOutput = false;  // return near-white paper to white (scan mode)
+    // How aligned inputs are made; picked per cut by calibrateMotion() when
+    // a new run starts, then kept with the model.
+    MotionSettings motion;
 
     QJsonObject toJson() const;
     static std::optional<TrainingSettings> fromJson(const QJsonObject &json, std::string *error);

@@ -11,6 +11,8 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include <opencv2/imgproc.hpp>
+
 using namespace ib;
 
 namespace {
@@ -199,6 +201,28 @@ private Q_SLOTS:
                 QCOMPARE(out.at<cv::Vec3f>(y, x)[1], expected);
             }
         }
+    }
+
+    // Calibration on the cut's own drawings. A ring outline moving 10 px per
+    // drawing: the real middle is where flow puts it, so a moving candidate
+    // wins over holding. A cut whose middle drawings repeat the drawing
+    // before them (timed like a game sprite): holding is exact and must win.
+    void calibrationPicksMotionOrHold()
+    {
+        auto ring = [](double cx) {
+            cv::Mat m(96, 128, CV_32FC3, cv::Scalar::all(1.0));
+            cv::circle(m, cv::Point(int(cx), 48), 20, cv::Scalar::all(0.0), 3, cv::LINE_AA);
+            return m;
+        };
+        const std::vector<cv::Mat> moving{ring(30), ring(40), ring(50), ring(60), ring(70)};
+        QVERIFY(calibrateMotion(moving, DrawingMode::Scan).flow != MotionFlow::Hold);
+        const std::vector<cv::Mat> held{ring(30), ring(30), ring(60), ring(60), ring(90)};
+        QCOMPARE(int(calibrateMotion(held, DrawingMode::Scan).flow), int(MotionFlow::Hold));
+        // Nothing to learn from (all drawings alike): the default.
+        const std::vector<cv::Mat> still{ring(30), ring(30), ring(30)};
+        const MotionSettings d = calibrateMotion(still, DrawingMode::Scan);
+        QCOMPARE(int(d.flow), int(MotionFlow::Blur));
+        QCOMPARE(d.blur, 0.01);
     }
 
     // Where two ink pixels land on one pixel the darker wins (no sum past

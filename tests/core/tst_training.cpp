@@ -1,6 +1,8 @@
 // Training lowers the loss; stop + resume continues with the same state;
 // checkpoints are atomic and damaged ones are rejected.
 #include "TestSupport.h"
+#include "generation/MotionAlignment.h"
+#include "generation/NetworkInterpolator.h"
 #include "training/Checkpoint.h"
 #include "training/Trainer.h"
 
@@ -178,6 +180,82 @@ private Q_SLOTS:
         QCOMPARE(s.code, StatusCode::BadInput);
         QVERIFY2(s.message.find("48×48") != std::string::npos, s.message.c_str());
         QCOMPARE(Checkpoint::read(model)->info().iteration, int64_t(2)); // untouched
+    }
+
+    // The refinement check keeps the network only where it beats its base.
+    // Cels (squared error): the target is grey 0.5, both aligned drawings
+    // white, so the base (their mean) is off by 0.5 everywhere (MSE 0.25);
+    // a network whose output bias is −0.5 returns exactly the target and
+    // must be accepted. Line art (chamfer): the base is already the target
+    // (one dark dot); an output bias of −0.3 turns all paper to grey 0.7,
+    // "line" at the 0.99 threshold, and must be rejected; an untrained
+    // network returns the base itself, a tie, which keeps the base too.
+    void refinementCheckKeepsOnlyImprovements()
+    {
+        TrainingSettings s = *presetSettings("aligned");
+        s.network.shape.width = 0.125;
+        const cv::Mat white(32, 32, CV_32FC3, cv::Scalar::all(1.0));
+        const cv::Mat grey(32, 32, CV_32FC3, cv::Scalar::all(0.5));
+        cv::Mat dot = white.clone();
+        dot.at<cv::Vec3f>(16, 16) = cv::Vec3f(0, 0, 0);
+        const std::vector<Triplet> triplets{{0, 1, 2}}; // first, target, last
+
+        auto withOutputBias = [](const NetworkConfig &config, float bias) {
+            InbetweenNet net(config);
+            torch::NoGradGuard noGrad;
+            for (auto &p : net->named_parameters())
+                if (p.key() == "high28.bias")
+                    p.value().fill_(bias);
+            return net;
+        };
+        {
+            s.mode = DrawingMode::Cel;
+            s.network.residualFromFirst = false;
+            InbetweenNet net = withOutputBias(s.network, -0.5f);
+            const RefinementCheck c = checkRefinement(net, {white, grey, white}, triplets, s, torch::kCPU);
+            QVERIFY2(c.accepted, qPrintable(QStringLiteral("%1 vs %2").arg(c.network).arg(c.base)));
+            QVERIFY(std::abs(c.base - 0.25) < 1e-6);
+            QVERIFY(c.network < 1e-10);
+        }
+        s.mode = DrawingMode::Scan;
+        s.network.residualFromFirst = true;
+        {
+            InbetweenNet net = withOutputBias(s.network, -0.3f);
+            const RefinementCheck c = checkRefinement(net, {dot, dot, white}, triplets, s, torch::kCPU);
+            QCOMPARE(c.base, 0.0);
+            QVERIFY(c.network > 0.0);
+            QVERIFY(!c.accepted);
+        }
+        {
+            InbetweenNet untrained(s.network);
+            const RefinementCheck c = checkRefinement(untrained, {dot, dot, white}, triplets, s, torch::kCPU);
+            QCOMPARE(c.network, c.base);
+            QVERIFY(!c.accepted);
+        }
+    }
+
+    // A rejected correction: generation returns the aligned first drawing
+    // itself (the splat), whatever the network's weights.
+    void rejectedRefinementReturnsTheBase()
+    {
+        TrainingSettings s = *presetSettings("aligned");
+        s.mode = DrawingMode::Scan;
+        s.network.shape.width = 0.125;
+        s.network.residualFromFirst = true;
+        InbetweenNet net(s.network);
+        {
+            torch::NoGradGuard noGrad;
+            for (auto &p : net->parameters())
+                p.fill_(0.01f);
+        }
+        const cv::Mat a = test::discDrawing({64, 48}, 20, 24, 6), b = test::discDrawing({64, 48}, 30, 24, 6);
+        NetworkInterpolator model(net, torch::kCPU, Precision::Float32, TilingSettings{}, InferenceOptions::from(s, false));
+        const cv::Mat out = model.interpolate(a, b);
+        MotionAligner aligner(DrawingMode::Scan);
+        const cv::Mat expected = aligner.alignTowardMiddle(a, b).first;
+        QCOMPARE(cv::norm(out, expected, cv::NORM_INF), 0.0);
+        NetworkInterpolator used(net, torch::kCPU, Precision::Float32, TilingSettings{}, InferenceOptions::from(s, true));
+        QVERIFY(cv::norm(used.interpolate(a, b), expected, cv::NORM_INF) > 0.0);
     }
 };
 
