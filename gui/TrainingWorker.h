@@ -13,6 +13,8 @@
 // No torch types in this header: the GUI compiles without LibTorch's
 // headers except in the worker sources.
 
+#include "training/TrainingSettings.h"
+
 #include <QImage>
 #include <QMetaType>
 #include <QObject>
@@ -32,7 +34,7 @@ class Trainer;
 // What to train: a snapshot of the drawings and the panel's choices.
 struct TrainingJob {
     std::shared_ptr<const std::vector<cv::Mat>> drawings;
-    QString preset = QStringLiteral("quick");
+    QString preset = QLatin1String(kDefaultPreset);
     QString mode = QStringLiteral("auto"); // auto, scan or cel
     QString device = QStringLiteral("auto");
     QString checkpointPath;

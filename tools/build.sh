@@ -50,7 +50,7 @@ case "$mode" in
     out=$build_dir/sample-run
     mkdir -p "$out"
     "$build_dir/core/inbetween" train "$here/resources/sample_cut" --model "$out/sample.ibm" \
-        --preset quick --minutes 2 --resume
+        --minutes 2 --resume
     "$build_dir/core/inbetween" generate "$here/resources/sample_cut" --model "$out/sample.ibm" \
         --out "$out/frames" --factor 4
     echo "Result: $out/frames"

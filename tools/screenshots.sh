@@ -3,11 +3,11 @@
 # (timesheet, light table), training in progress (progress, loss plot,
 # prediction), and generated inbetweens under the onion skin.
 #
-#   tools/screenshots.sh [CUT_FOLDER] [--train-seconds N] [--factor 2|4]
+#   tools/screenshots.sh [CUT_FOLDER] [--train-seconds N] [--factor 2|4] [--language ja]
 #
-# Default cut: resources/sample_cut, trained for 300 s (the quick preset on
-# the CPU; a few minutes give a blurry but placed inbetween, real use trains
-# far longer). Environment:
+# Default cut: resources/sample_cut, trained for 300 s with the default
+# preset on the CPU. --language ja renders the Japanese interface into
+# screenshot-*-ja.png. Environment:
 #   BUILD=<build folder>           (default: build-gui next to this script's repo)
 #   IB_SCREENSHOT_PLATFORM=xvfb    run under Xvfb and grab the whole screen with
 #                                  xwd as well (default: Qt's offscreen platform,

@@ -94,10 +94,6 @@
         <translation>書き出すモデルファイル（続きから学習するときはその元）。</translation>
     </message>
     <message>
-        <source>quick, aligned, scan, cell or scan-rotate (default quick).</source>
-        <translation>quick、aligned、scan、cell、scan-rotate のいずれか（既定は quick）。</translation>
-    </message>
-    <message>
         <source>Stop this run after M minutes.</source>
         <translation>今回の学習を M 分で止めます。</translation>
     </message>
@@ -288,10 +284,6 @@
     <message>
         <source>Minutes of training for the model (default 5).</source>
         <translation>モデルの学習時間（分、既定は 5）。</translation>
-    </message>
-    <message>
-        <source>quick, scan, cell or scan-rotate (default quick).</source>
-        <translation>quick、scan、cell、scan-rotate のいずれか（既定は quick）。</translation>
     </message>
     <message>
         <source>Also write the report as JSON to FILE.</source>
@@ -724,6 +716,10 @@ Run &apos;inbetween COMMAND --help&apos; for the options of a command.</source>
     <message>
         <source>; the network&apos;s correction is not used: it scored %1 against %2 for the aligned drawings on the cut&apos;s own triplets</source>
         <translation>。ネットワークの補正は使用しません：カット自身の3枚組で %1（位置合わせした動画のみでは %2）</translation>
+    </message>
+    <message>
+        <source>Preset: %1 (default %2).</source>
+        <translation>プリセット：%1（既定は %2）。</translation>
     </message>
 </context>
 <context>
@@ -1170,14 +1166,6 @@ Run &apos;inbetween COMMAND --help&apos; for the options of a command.</source>
 <context>
     <name>PresetText</name>
     <message>
-        <source>quarter-width network, 256×256 crops, batch 4: minutes on a CPU</source>
-        <translation>幅 1/4 のネットワーク、256×256 の切り出し、バッチ 4。CPU で数分</translation>
-    </message>
-    <message>
-        <source>like quick, but on drawings aligned by optical flow, with paper clean-up</source>
-        <translation>quick と同じで、オプティカルフローで位置を合わせた絵で学習し、紙の汚れを取る</translation>
-    </message>
-    <message>
         <source>the paper&apos;s douga setting: full network, 1024×512 crops, batch 13, lr 2e-4</source>
         <translation>論文の動画用の設定。フルサイズのネットワーク、1024×512 の切り出し、バッチ 13、学習率 2e-4</translation>
     </message>
@@ -1188,6 +1176,14 @@ Run &apos;inbetween COMMAND --help&apos; for the options of a command.</source>
     <message>
         <source>the paper&apos;s douga 2 setting: rotation ±20°, doubled low-res channels, batch 8</source>
         <translation>論文の動画 2 の設定。回転 ±20°、低解像度側のチャンネル 2 倍、バッチ 8</translation>
+    </message>
+    <message>
+        <source>the paper&apos;s method with a quarter-width network, 256×256 crops, batch 4: minutes on a CPU</source>
+        <translation>論文の手法を1/4幅のネットワークで：256×256の切り出し、バッチ4、CPUで数分</translation>
+    </message>
+    <message>
+        <source>recommended: drawings moved to the middle along optical flow picked for this cut; the quick network learns a correction, kept only where it helps</source>
+        <translation>推奨：このカットに合わせて選んだオプティカルフローで動画を中間位置へ移動し、quick のネットワークが補正を学習（効果がある場合のみ使用）</translation>
     </message>
 </context>
 <context>

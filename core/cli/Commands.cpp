@@ -27,7 +27,7 @@ int runTrain(const QStringList &arguments)
     QCommandLineParser parser;
     parser.addPositionalArgument(QStringLiteral("CUT"), TrainText::tr("Folder of the cut's drawings."));
     const QCommandLineOption model(QStringLiteral("model"), TrainText::tr("Model file to write (and to resume)."), QStringLiteral("FILE"));
-    const QCommandLineOption preset(QStringLiteral("preset"), TrainText::tr("quick, aligned, scan, cell or scan-rotate (default quick)."), QStringLiteral("P"), QStringLiteral("quick"));
+    const QCommandLineOption preset(QStringLiteral("preset"), TrainText::tr("Preset: %1 (default %2).").arg(QString::fromStdString(presetList()), QLatin1String(kDefaultPreset)), QStringLiteral("P"), QLatin1String(kDefaultPreset));
     const QCommandLineOption minutes(QStringLiteral("minutes"), TrainText::tr("Stop this run after M minutes."), QStringLiteral("M"));
     const QCommandLineOption iterations(QStringLiteral("iterations"), TrainText::tr("Train the model to N iterations in total."), QStringLiteral("N"));
     const QCommandLineOption resume(QStringLiteral("resume"), TrainText::tr("Continue the model file if it exists."));

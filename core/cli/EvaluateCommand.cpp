@@ -50,6 +50,7 @@ struct TrainedModel {
     int64_t iterations = 0;
     bool refinementAccepted = true; // see CheckpointInfo
     double refinementScore = -1, baseScore = -1;
+    TrainingSettings settings;  // as stored with the model
     QString description;        // one line for the report
 };
 
@@ -126,6 +127,7 @@ Result<TrainedModel> trainModelForEvaluation(const std::vector<cv::Mat> &cutDraw
                             .arg(model.iterations).arg(seconds, 0, 'f', 0)
                             .arg(QString::fromStdString(options.device.str()));
     const CheckpointInfo &info = checkpoint->info();
+    model.settings = info.settings;
     if (info.refinementScore >= 0) {
         model.refinementAccepted = info.refinementAccepted;
         model.refinementScore = info.refinementScore;
@@ -216,7 +218,7 @@ int runEvaluate(const QStringList &arguments)
     QCommandLineParser parser;
     parser.addPositionalArgument(QStringLiteral("SEQ"), EvalText::tr("Folder of a sequence's frames in playback order (optionally with info.json)."));
     const QCommandLineOption minutes(QStringLiteral("minutes"), EvalText::tr("Minutes of training for the model (default 5)."), QStringLiteral("M"), QStringLiteral("5"));
-    const QCommandLineOption preset(QStringLiteral("preset"), EvalText::tr("quick, scan, cell or scan-rotate (default quick)."), QStringLiteral("P"), QStringLiteral("quick"));
+    const QCommandLineOption preset(QStringLiteral("preset"), EvalText::tr("Preset: %1 (default %2).").arg(QString::fromStdString(presetList()), QLatin1String(kDefaultPreset)), QStringLiteral("P"), QLatin1String(kDefaultPreset));
     const QCommandLineOption device(QStringLiteral("device"), EvalText::tr("auto, cpu or cuda (default auto)."), QStringLiteral("D"), QStringLiteral("auto"));
     const QCommandLineOption threads(QStringLiteral("threads"), EvalText::tr("Compute threads (default: physical cores)."), QStringLiteral("N"), QStringLiteral("0"));
     const QCommandLineOption progress(QStringLiteral("progress"), EvalText::tr("auto, bar, lines, json or none."), QStringLiteral("STYLE"), QStringLiteral("auto"));
@@ -405,7 +407,7 @@ int runEvaluate(const QStringList &arguments)
         QJsonObject training;
         training[QStringLiteral("trained")] = bool(model);
         if (model) {
-            training[QStringLiteral("settings")] = trainingOptions.settings.toJson();
+            training[QStringLiteral("settings")] = model->settings.toJson(); // as trained: calibration included
             training[QStringLiteral("minutes_budget")] = trainMinutes;
             training[QStringLiteral("seconds")] = model->trainingSeconds;
             training[QStringLiteral("iterations")] = double(model->iterations);

@@ -97,7 +97,7 @@ int runSubmit(const QStringList &arguments)
     QCommandLineParser parser;
     parser.addPositionalArgument(QStringLiteral("CUT"), FarmText::tr("Folders of the cuts' drawings."), QStringLiteral("CUT..."));
     const QCommandLineOption out(QStringLiteral("out"), FarmText::tr("Episode folder on the filesystem shared with the nodes."), QStringLiteral("ROOT"));
-    const QCommandLineOption preset(QStringLiteral("preset"), FarmText::tr("quick, scan, cell or scan-rotate (default quick)."), QStringLiteral("P"), QStringLiteral("quick"));
+    const QCommandLineOption preset(QStringLiteral("preset"), FarmText::tr("Preset: %1 (default %2).").arg(QString::fromStdString(presetList()), QLatin1String(kDefaultPreset)), QStringLiteral("P"), QLatin1String(kDefaultPreset));
     const QCommandLineOption minutes(QStringLiteral("minutes"), FarmText::tr("Training budget of each cut in minutes, over all its runs (default 60 unless --iterations)."), QStringLiteral("M"));
     const QCommandLineOption iterations(QStringLiteral("iterations"), FarmText::tr("Train each cut to N iterations."), QStringLiteral("N"));
     const QCommandLineOption factor(QStringLiteral("factor"), FarmText::tr("2 or 4 (default 4)."), QStringLiteral("F"), QStringLiteral("4"));

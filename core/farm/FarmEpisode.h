@@ -21,6 +21,7 @@
 //
 // Thread safety: plain values and functions of values.
 
+#include "training/TrainingSettings.h"
 #include "util/Status.h"
 
 #include <QJsonObject>
@@ -31,7 +32,7 @@
 namespace ib {
 
 struct FarmSettings {
-    QString preset = QStringLiteral("quick");
+    QString preset = QLatin1String(kDefaultPreset);
     double minutes = 0;       // training budget per cut (total over requeues); 0 = none
     qint64 iterations = 0;    // training target per cut; 0 = none
     int factor = 4;           // 2 or 4

@@ -113,11 +113,13 @@ MotionSettings calibrateMotion(const std::vector<cv::Mat> &drawings, DrawingMode
         double score = 0;
         for (size_t k = 0; k < n; ++k) {
             const size_t i = starts[k * starts.size() / n];
-            const AlignedPair pair = aligner.alignTowardMiddle(drawings[i], drawings[i + 2]);
             const cv::Mat &target = drawings[i + 1];
             if (mode == DrawingMode::Scan) {
-                score += chamferTerms(pair.first, target, kLineThreshold).chamfer();
+                // Line art uses the first splat only: one flow suffices.
+                const cv::Mat moved = splatInkByFlow(drawings[i], aligner.flow(drawings[i], drawings[i + 2]), 0.5);
+                score += chamferTerms(moved, target, kLineThreshold).chamfer();
             } else {
+                const AlignedPair pair = aligner.alignTowardMiddle(drawings[i], drawings[i + 2]);
                 cv::Mat mean, diff;
                 cv::addWeighted(pair.first, 0.5, pair.second, 0.5, 0.0, mean);
                 cv::subtract(mean, target, diff, cv::noArray(), CV_64F);

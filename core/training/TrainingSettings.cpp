@@ -12,7 +12,16 @@ struct PresetText {
 
 const char *precisionName(Precision p) { return p == Precision::Float32 ? "fp32" : "bf16"; }
 
-std::vector<std::string> presetNames() { return {"quick", "aligned", "scan", "cell", "scan-rotate"}; }
+std::vector<std::string> presetNames() { return {"aligned", "quick", "scan", "cell", "scan-rotate"}; }
+
+std::string presetList()
+{
+    const std::vector<std::string> names = presetNames();
+    std::string out;
+    for (size_t i = 0; i < names.size(); ++i)
+        out += (i == 0 ? "" : i + 1 == names.size() ? " or " : ", ") + names[i];
+    return out;
+}
 
 std::optional<TrainingSettings> presetSettings(const std::string &name)
 {
@@ -80,9 +89,9 @@ std::optional<TrainingSettings> presetSettings(const std::string &name)
 std::string presetDescription(const std::string &name)
 {
     if (name == "quick")
-        return PresetText::tr("quarter-width network, 256×256 crops, batch 4: minutes on a CPU").toStdString();
+        return PresetText::tr("the paper's method with a quarter-width network, 256×256 crops, batch 4: minutes on a CPU").toStdString();
     if (name == "aligned")
-        return PresetText::tr("like quick, but on drawings aligned by optical flow, with paper clean-up").toStdString();
+        return PresetText::tr("recommended: drawings moved to the middle along optical flow picked for this cut; the quick network learns a correction, kept only where it helps").toStdString();
     if (name == "scan")
         return PresetText::tr("the paper's douga setting: full network, 1024×512 crops, batch 13, lr 2e-4").toStdString();
     if (name == "cell")

@@ -14,11 +14,16 @@
 
 namespace ib {
 
+// The preset a new cut trains with unless someone picks another: the one
+// that measured best on ../shared/data within five minutes of CPU training
+// (docs/quality.md). The paper's own presets stay available by name.
+inline constexpr const char kDefaultPreset[] = "aligned";
+
 enum class Precision { Float32, BFloat16 };
 const char *precisionName(Precision p);
 
 struct TrainingSettings {
-    std::string preset = "quick";
+    std::string preset = kDefaultPreset;
     NetworkConfig network;
     DrawingMode mode = DrawingMode::Scan;
     int cropWidth = 256;
@@ -41,6 +46,10 @@ struct TrainingSettings {
     QJsonObject toJson() const;
     static std::optional<TrainingSettings> fromJson(const QJsonObject &json, std::string *error);
 };
+
+
+// The presets as a list for help texts: "quick, aligned, scan, cell or scan-rotate".
+std::string presetList();
 
 // Names of the presets, in the order shown to users.
 std::vector<std::string> presetNames();

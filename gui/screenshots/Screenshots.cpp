@@ -21,6 +21,9 @@
 #include <QDir>
 #include <QElapsedTimer>
 #include <QEventLoop>
+#include <QLibraryInfo>
+#include <QLocale>
+#include <QTranslator>
 #include <QTimer>
 
 #include <cstdio>
@@ -60,13 +63,27 @@ int main(int argc, char **argv)
     parser.addPositionalArgument(QStringLiteral("CUT"), QStringLiteral("Cut folder (default: the sample cut)"));
     const QCommandLineOption seconds(QStringLiteral("train-seconds"), QStringLiteral("Training time before generating"), QStringLiteral("N"), QStringLiteral("300"));
     const QCommandLineOption factor(QStringLiteral("factor"), QStringLiteral("2 or 4"), QStringLiteral("F"), QStringLiteral("2"));
+    const QCommandLineOption language(QStringLiteral("language"), QStringLiteral("Interface language (e.g. ja); file names get -LANG"), QStringLiteral("L"));
     parser.addOption(seconds);
     parser.addOption(factor);
+    parser.addOption(language);
     parser.addHelpOption();
     parser.process(app);
     if (parser.positionalArguments().isEmpty())
         parser.showHelp(2);
     const QString out = parser.positionalArguments().at(0);
+    QTranslator appTranslator, qtTranslator;
+    QString suffix;
+    if (parser.isSet(language)) {
+        const QLocale locale(parser.value(language));
+        QLocale::setDefault(locale);
+        if (appTranslator.load(locale, QStringLiteral("inbetween"), QStringLiteral("_"), QStringLiteral(":/i18n")))
+            QApplication::installTranslator(&appTranslator);
+        if (qtTranslator.load(locale, QStringLiteral("qtbase"), QStringLiteral("_"), QLibraryInfo::path(QLibraryInfo::TranslationsPath)))
+            QApplication::installTranslator(&qtTranslator);
+        suffix = QLatin1Char('-') + parser.value(language);
+    }
+    auto name = [&](const char *base) { return QDir(out).filePath(QLatin1String(base) + suffix + QStringLiteral(".png")); };
     QDir().mkpath(out);
     configureThreads(defaultComputeThreads());
 
@@ -100,12 +117,12 @@ int main(int argc, char **argv)
     onion.nextCount = 2;
     w.setOnionSkin(onion);
     w.setCurrentFrame(std::min(3, w.frameCount() - 1));
-    if (!shoot(w, QDir(out).filePath(QStringLiteral("screenshot-cut.png"))))
+    if (!shoot(w, name("screenshot-cut")))
         return 1;
 
     // 2. Training in progress: progress, loss plot and the prediction.
     TrainingPanel *panel = w.trainingPanel();
-    panel->setPreset(QStringLiteral("quick"));
+    panel->setPreset(QLatin1String(kDefaultPreset));
     panel->setDevice(QStringLiteral("cpu"));
     panel->setBudgetMinutes(0);
     panel->setTargetIterations(0);
@@ -118,7 +135,7 @@ int main(int argc, char **argv)
     // Wait for a preview and some plot, then keep training to the budget.
     waitFor([&] { return !panel->previewImage().isNull() && panel->plottedPoints() > 10 && clock.elapsed() > trainMs / 2; }, trainMs);
     w.stepFrames(1); // the window keeps working while it trains
-    if (!shoot(w, QDir(out).filePath(QStringLiteral("screenshot-training.png"))))
+    if (!shoot(w, name("screenshot-training")))
         return 1;
     waitFor([&] { return clock.elapsed() > trainMs; }, trainMs);
     w.stopTraining();
@@ -143,10 +160,10 @@ int main(int argc, char **argv)
     onion.previousCount = 2;
     onion.nextCount = 2;
     w.setOnionSkin(onion);
-    if (!shoot(w, QDir(out).filePath(QStringLiteral("screenshot-generated.png"))))
+    if (!shoot(w, name("screenshot-generated")))
         return 1;
     w.viewer()->zoomToActualSize();
-    shoot(*w.viewer(), QDir(out).filePath(QStringLiteral("screenshot-onion-detail.png")));
+    shoot(*w.viewer(), name("screenshot-onion-detail"));
 
     // 4. The export dialog.
     ExportChoice choice;
@@ -154,6 +171,6 @@ int main(int argc, char **argv)
     ExportDialog dialog(choice, w.frameCount(), true, true, QString(), w.session().factor(), &w);
     dialog.show();
     dialog.adjustSize();
-    shoot(dialog, QDir(out).filePath(QStringLiteral("screenshot-export.png")));
+    shoot(dialog, name("screenshot-export"));
     return 0;
 }
