@@ -115,9 +115,8 @@ MotionSettings calibrateMotion(const std::vector<cv::Mat> &drawings, DrawingMode
             const size_t i = starts[k * starts.size() / n];
             const cv::Mat &target = drawings[i + 1];
             if (mode == DrawingMode::Scan) {
-                // Line art uses the first splat only: one flow suffices.
-                const cv::Mat moved = splatInkByFlow(drawings[i], aligner.flow(drawings[i], drawings[i + 2]), 0.5);
-                score += chamferTerms(moved, target, kLineThreshold).chamfer();
+                // Line art uses the first splat only.
+                score += chamferTerms(aligner.firstTowardMiddle(drawings[i], drawings[i + 2]), target, kLineThreshold).chamfer();
             } else {
                 const AlignedPair pair = aligner.alignTowardMiddle(drawings[i], drawings[i + 2]);
                 cv::Mat mean, diff;
@@ -134,6 +133,12 @@ MotionSettings calibrateMotion(const std::vector<cv::Mat> &drawings, DrawingMode
         }
     }
     return bestScore < kSwitchMargin * defaultScore ? candidates[best] : candidates.front();
+}
+
+cv::Mat MotionAligner::firstTowardMiddle(const cv::Mat &first, const cv::Mat &second)
+{
+    const cv::Mat forward = flow(first, second);
+    return m_mode == DrawingMode::Scan ? splatInkByFlow(first, forward, 0.5) : warpByFlow(first, forward, 0.5);
 }
 
 cv::Mat warpByFlow(const cv::Mat &image, const cv::Mat &flow, double fraction)

@@ -59,6 +59,8 @@ public:
     cv::Mat flow(const cv::Mat &from, const cv::Mat &to);
 
     AlignedPair alignTowardMiddle(const cv::Mat &first, const cv::Mat &second);
+    // alignTowardMiddle(first, second).first alone: one flow instead of two.
+    cv::Mat firstTowardMiddle(const cv::Mat &first, const cv::Mat &second);
 
     DrawingMode mode() const { return m_mode; }
 

@@ -66,6 +66,9 @@ cv::Mat NetworkInterpolator::interpolate(const cv::Mat &first, const cv::Mat &se
 {
     cv::Mat out;
     if (m_aligner) {
+        // A rejected correction from the first input needs only that input moved.
+        if (!m_options.applyNetwork && m_net->config().residualFromFirst)
+            return m_aligner->firstTowardMiddle(first, second);
         const AlignedPair aligned = m_aligner->alignTowardMiddle(first, second);
         if (!m_options.applyNetwork)
             return residualBase(m_net->config(), aligned.first, aligned.second);
