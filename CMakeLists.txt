@@ -41,6 +41,15 @@ if(IB_SANITIZE_THREAD)
     add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
     add_link_options(-fsanitize=thread)
 endif()
+if(IB_BUILD_FUZZERS)
+    if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+        message(FATAL_ERROR "IB_BUILD_FUZZERS needs clang and its libFuzzer: configure with CXX=clang++")
+    endif()
+    # Coverage instrumentation for the whole engine, so the fuzzers
+    # (tests/fuzz) are guided by the readers' own branches; only the fuzz
+    # executables link libFuzzer's main.
+    add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 add_subdirectory(core)
 if(IB_BUILD_GUI)

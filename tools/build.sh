@@ -5,6 +5,9 @@
 #                           bundled sample cut (without a display: train and
 #                           generate it with the command-line tool instead)
 #   tools/build.sh --test   install what is missing, build, run every test
+#   tools/build.sh --check  the engine's tests under AddressSanitizer and
+#                           UndefinedBehaviorSanitizer, and the fuzzers for
+#                           the file readers (clang, in build-check/)
 #
 # Packages come from Debian 12. Needs root (or sudo) only when something is
 # missing. BUILD_DIR (default ./build) and JOBS (default: cores) can be set.
@@ -14,6 +17,9 @@ here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build_dir=${BUILD_DIR:-$here/build}
 jobs=${JOBS:-$(nproc)}
 mode=${1:---run}
+case "$mode" in
+--run | --test | --check) ;;
+esac
 
 packages=(
     build-essential cmake ninja-build pkg-config
@@ -26,6 +32,10 @@ packages=(
     slurm-wlm munge
 )
 
+if [ "$mode" = --check ]; then
+    packages+=(clang libclang-rt-14-dev)
+fi
+
 missing=()
 for p in "${packages[@]}"; do
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -36,6 +46,21 @@ if [ ${#missing[@]} -gt 0 ]; then
     [ "$(id -u)" -eq 0 ] || sudo="sudo"
     $sudo apt-get update -qq
     DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+
+if [ "$mode" = --check ]; then
+    # A separate tree: everything compiled by clang with the sanitizers and
+    # libFuzzer's coverage instrumentation; no GUI (its tests need the
+    # uninstrumented Qt GUI libraries and are covered by --test).
+    check_dir=${CHECK_BUILD_DIR:-$here/build-check}
+    CC=clang CXX=clang++ cmake -S "$here" -B "$check_dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+        -DIB_BUILD_GUI=OFF -DIB_SANITIZE_ADDRESS=ON -DIB_BUILD_FUZZERS=ON
+    cmake --build "$check_dir" -j "$jobs"
+    cd "$check_dir"
+    # Any sanitizer report fails the test that caused it.
+    export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:detect_odr_violation=0}
+    export UBSAN_OPTIONS=${UBSAN_OPTIONS:-halt_on_error=1:print_stacktrace=1}
+    exec ctest -j "$jobs" -L "core|fuzz" --output-on-failure --timeout 900
 fi
 
 cmake -S "$here" -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo
@@ -61,7 +86,7 @@ case "$mode" in
     ctest -j "$jobs" --output-on-failure --timeout 900
     ;;
 *)
-    echo "usage: $0 --run | --test" >&2
+    echo "usage: $0 --run | --test | --check" >&2
     exit 2
     ;;
 esac

@@ -170,10 +170,6 @@
         <translation>%1 はすでにあります。続きから学習するなら --resume、最初からやり直すなら --overwrite を指定してください</translation>
     </message>
     <message>
-        <source>--checkpoint-minutes needs a positive number</source>
-        <translation>--checkpoint-minutes には正の数を指定してください</translation>
-    </message>
-    <message>
         <source>Training %1 (%2 drawings, %3×%4, %5 mode) with preset %6 on %7</source>
         <translation>%1 を学習します（%2 枚、%3×%4、%5 モード）。プリセット %6、デバイス %7</translation>
     </message>
@@ -710,16 +706,28 @@ Run &apos;inbetween COMMAND --help&apos; for the options of a command.</source>
         <translation>タスクはもう動いていません（Slurm: %1）。次に実行すると反復 %2 から続けます</translation>
     </message>
     <message>
-        <source>; the network&apos;s correction is used (%1 against %2 for the aligned drawings on the cut&apos;s own triplets)</source>
-        <translation>。ネットワークの補正を使用（カット自身の3枚組で %1、位置合わせした動画のみでは %2）</translation>
-    </message>
-    <message>
-        <source>; the network&apos;s correction is not used: it scored %1 against %2 for the aligned drawings on the cut&apos;s own triplets</source>
-        <translation>。ネットワークの補正は使用しません：カット自身の3枚組で %1（位置合わせした動画のみでは %2）</translation>
-    </message>
-    <message>
         <source>Preset: %1 (default %2).</source>
         <translation>プリセット：%1（既定は %2）。</translation>
+    </message>
+    <message>
+        <source>--checkpoint-minutes needs a number of minutes from %1 (one second) up</source>
+        <translation>--checkpoint-minutes には %1 分（1 秒）以上の数値を指定してください</translation>
+    </message>
+    <message>
+        <source>; the network&apos;s correction is not used: the cut is too short to check it on triplets held out of training</source>
+        <translation>。ネットワークの補正は使いません：カットが短く、学習から外した三つ組で確認できないため</translation>
+    </message>
+    <message numerus="yes">
+        <source>; the network&apos;s correction is used (%1 against %2 for the aligned drawings on %n held-out triplet(s))</source>
+        <translation>
+            <numerusform>。ネットワークの補正を使います（学習から外した %n 組の三つ組で %1、位置合わせした絵は %2）</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>; the network&apos;s correction is not used: it scored %1 against %2 for the aligned drawings on %n held-out triplet(s)</source>
+        <translation>
+            <numerusform>。ネットワークの補正は使いません：学習から外した %n 組の三つ組で %1、位置合わせした絵は %2 でした</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -1365,6 +1373,10 @@ Run &apos;inbetween COMMAND --help&apos; for the options of a command.</source>
     <message>
         <source>none (drawings held)</source>
         <translation>なし（止め）</translation>
+    </message>
+    <message>
+        <source>This cut has too few drawings to check the network&apos;s correction on drawings it did not learn; generation will use the aligned drawings</source>
+        <translation>このカットは絵の枚数が少なく、学習していない絵でネットワークの補正を確認できません。生成には位置合わせした絵を使います</translation>
     </message>
 </context>
 <context>

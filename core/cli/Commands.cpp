@@ -12,6 +12,8 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 
+#include <cmath>
+
 namespace ib::cli {
 
 namespace {
@@ -95,8 +97,9 @@ int runTrain(const QStringList &arguments)
         settings->seed = parser.value(seed).toULongLong();
     if (parser.isSet(checkpointMinutes)) {
         const double m = parser.value(checkpointMinutes).toDouble(&ok);
-        if (!ok || m <= 0)
-            return usageError(TrainText::tr("--checkpoint-minutes needs a positive number"));
+        if (!ok || !std::isfinite(m) || m * 60.0 < kMinCheckpointIntervalSeconds || m * 60.0 > 1e7)
+            return usageError(TrainText::tr("--checkpoint-minutes needs a number of minutes from %1 (one second) up")
+                                  .arg(kMinCheckpointIntervalSeconds / 60.0, 0, 'g', 3));
         settings->checkpointIntervalSeconds = m * 60.0;
     }
     request.settings = *settings;

@@ -50,6 +50,7 @@ struct TrainedModel {
     int64_t iterations = 0;
     bool refinementAccepted = true; // see CheckpointInfo
     double refinementScore = -1, baseScore = -1;
+    int refinementTriplets = 0;
     TrainingSettings settings;  // as stored with the model
     QString description;        // one line for the report
 };
@@ -128,15 +129,21 @@ Result<TrainedModel> trainModelForEvaluation(const std::vector<cv::Mat> &cutDraw
                             .arg(QString::fromStdString(options.device.str()));
     const CheckpointInfo &info = checkpoint->info();
     model.settings = info.settings;
-    if (info.refinementScore >= 0) {
+    if (info.settings.alignInputs && info.settings.network.residual) {
         model.refinementAccepted = info.refinementAccepted;
         model.refinementScore = info.refinementScore;
         model.baseScore = info.baseScore;
-        model.description += info.refinementAccepted
-            ? EvalText::tr("; the network's correction is used (%1 against %2 for the aligned drawings on the cut's own triplets)")
-                  .arg(info.refinementScore, 0, 'g', 4).arg(info.baseScore, 0, 'g', 4)
-            : EvalText::tr("; the network's correction is not used: it scored %1 against %2 for the aligned drawings on the cut's own triplets")
-                  .arg(info.refinementScore, 0, 'g', 4).arg(info.baseScore, 0, 'g', 4);
+        model.refinementTriplets = info.refinementTriplets;
+        if (info.refinementTriplets == 0)
+            model.description += EvalText::tr("; the network's correction is not used: the cut is too short to check it on triplets held out of training");
+        else
+            model.description += info.refinementAccepted
+                ? EvalText::tr("; the network's correction is used (%1 against %2 for the aligned drawings on %n held-out triplet(s))", nullptr,
+                               info.refinementTriplets)
+                      .arg(info.refinementScore, 0, 'g', 4).arg(info.baseScore, 0, 'g', 4)
+                : EvalText::tr("; the network's correction is not used: it scored %1 against %2 for the aligned drawings on %n held-out triplet(s)",
+                               nullptr, info.refinementTriplets)
+                      .arg(info.refinementScore, 0, 'g', 4).arg(info.baseScore, 0, 'g', 4);
     }
     return model;
 }
@@ -411,8 +418,9 @@ int runEvaluate(const QStringList &arguments)
             training[QStringLiteral("minutes_budget")] = trainMinutes;
             training[QStringLiteral("seconds")] = model->trainingSeconds;
             training[QStringLiteral("iterations")] = double(model->iterations);
-            if (model->refinementScore >= 0) {
+            if (model->settings.alignInputs && model->settings.network.residual) {
                 training[QStringLiteral("refinementAccepted")] = model->refinementAccepted;
+                training[QStringLiteral("refinementTriplets")] = model->refinementTriplets;
                 training[QStringLiteral("refinementScore")] = model->refinementScore;
                 training[QStringLiteral("baseScore")] = model->baseScore;
             }

@@ -16,6 +16,7 @@
 #include "farm/SlurmScript.h"
 #include "io/AtomicFile.h"
 #include "io/Cut.h"
+#include "training/TrainingSettings.h"
 
 #include <QCoreApplication>
 #include <QDir>
@@ -169,8 +170,10 @@ int runSubmit(const QStringList &arguments)
         settings.device = QStringLiteral("cuda"); // fail loudly on a node without CUDA, never train on its CPU unseen
     if (parser.isSet(checkpointMinutes)) {
         settings.checkpointMinutes = parser.value(checkpointMinutes).toDouble(&ok);
-        if (!ok || !std::isfinite(settings.checkpointMinutes) || settings.checkpointMinutes <= 0)
-            return usageError(FarmText::tr("--checkpoint-minutes needs a positive number"));
+        if (!ok || !std::isfinite(settings.checkpointMinutes) || settings.checkpointMinutes * 60.0 < kMinCheckpointIntervalSeconds
+            || settings.checkpointMinutes * 60.0 > 1e7)
+            return usageError(FarmText::tr("--checkpoint-minutes needs a number of minutes from %1 (one second) up")
+                                  .arg(kMinCheckpointIntervalSeconds / 60.0, 0, 'g', 3));
     }
     const QString program = parser.isSet(binary) ? QFileInfo(parser.value(binary)).absoluteFilePath()
                                                  : QCoreApplication::applicationFilePath();

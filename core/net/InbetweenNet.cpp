@@ -96,7 +96,13 @@ NetOutput InbetweenNetImpl::forward(const torch::Tensor &first, const torch::Ten
 {
     TORCH_CHECK(first.dim() == 4 && first.sizes() == second.sizes(), "inputs must be two N×3×H×W tensors of one size");
     TORCH_CHECK(first.size(2) % 16 == 0 && first.size(3) % 16 == 0, "input height and width must be multiples of 16");
-    const torch::Tensor full = torch::cat({first, second}, 1);
+    // Channels-last (NHWC) activations on the CPU: oneDNN's convolutions of
+    // the narrow full-resolution layers (6–24 channels at quarter width) ran
+    // 2–10× faster in this layout than in NCHW (docs/benchmarks.md); the
+    // outputs go back to NCHW for the callers.
+    torch::Tensor full = torch::cat({first, second}, 1);
+    if (full.device().is_cpu())
+        full = full.contiguous(torch::MemoryFormat::ChannelsLast);
 
     // Low-res stream: lowStates[ℓ - 3] = x^{0,ℓ} for ℓ = 3..26.
     std::vector<torch::Tensor> lowStates;
@@ -119,9 +125,9 @@ NetOutput InbetweenNetImpl::forward(const torch::Tensor &first, const torch::Ten
             x = upsample2(x);
     }
     if (!m_config.residual)
-        return {x, lowStates.back()};
+        return {x.contiguous(), lowStates.back().contiguous()};
     const torch::Tensor base = m_config.residualFromFirst ? first : 0.5 * (first + second);
-    return {base + x, halfSize(base) + lowStates.back()};
+    return {(base + x).contiguous(), (halfSize(base) + lowStates.back()).contiguous()};
 }
 
 int64_t parameterCount(torch::nn::Module &module)

@@ -5,6 +5,7 @@
 #include <QCoreApplication>
 #include <QJsonDocument>
 
+#include <algorithm>
 #include <sstream>
 
 namespace ib {
@@ -41,6 +42,7 @@ Status saveCheckpoint(const std::filesystem::path &path, InbetweenNet &net, torc
         archive.write("refinementAccepted", c10::IValue(info.refinementAccepted));
         archive.write("refinementScore", c10::IValue(info.refinementScore));
         archive.write("baseScore", c10::IValue(info.baseScore));
+        archive.write("refinementTriplets", c10::IValue(int64_t(info.refinementTriplets)));
         torch::serialize::OutputArchive model;
         // Weights are stored on the CPU so a GPU-trained model opens anywhere.
         for (const auto &p : net->named_parameters())
@@ -122,6 +124,8 @@ Result<Checkpoint> Checkpoint::read(const std::filesystem::path &path)
             c.m_info.refinementScore = v.toDouble();
         if (c.m_archive->try_read("baseScore", v) && v.isDouble())
             c.m_info.baseScore = v.toDouble();
+        if (c.m_archive->try_read("refinementTriplets", v) && v.isInt())
+            c.m_info.refinementTriplets = int(std::clamp<int64_t>(v.toInt(), 0, 1 << 20));
     } catch (const std::exception &) {
         return Status::badInput(toStd(CheckpointText::tr("%1 is missing parts of a model file").arg(name)));
     }

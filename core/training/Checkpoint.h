@@ -28,11 +28,13 @@ struct CheckpointInfo {
     int imageHeight = 0;
     std::vector<float> lossHistory; // one entry per logged interval
     // Residual networks on motion-aligned inputs only: whether the trained
-    // correction makes the cut's own inbetweens better than the aligned
-    // drawings it corrects, checked at each checkpoint (Trainer.cpp). When it
-    // does not, generation returns the aligned drawings (the network's base).
-    // Always true for the paper's presets.
+    // correction makes inbetweens of the cut that it did not train on better
+    // than the aligned drawings it corrects, checked at each checkpoint
+    // (checkRefinement, Trainer.h). When it does not, or the cut is too
+    // short to hold triplets out, generation returns the aligned drawings
+    // (the network's base). Always true for the paper's presets.
     bool refinementAccepted = true;
+    int refinementTriplets = 0;  // held-out triplets the check ran on (0: none; older files: on training triplets)
     double refinementScore = -1; // the check's figures (chamfer ×1e5 or MSE), −1: not checked
     double baseScore = -1;
 };

@@ -10,6 +10,7 @@
 
 #include <QCoreApplication>
 
+#include <algorithm>
 #include <chrono>
 #include <deque>
 
@@ -121,21 +122,46 @@ trainingImages(const std::shared_ptr<const std::vector<cv::Mat>> &drawings, cons
 }
 } // namespace
 
-RefinementCheck checkRefinement(InbetweenNet &net, const std::vector<cv::Mat> &images, const std::vector<Triplet> &triplets,
+TripletSplit splitForRefinementCheck(const std::vector<Triplet> &triplets)
+{
+    int motionCount = 0;
+    for (const Triplet &t : triplets)
+        motionCount += t.first != t.last;
+    TripletSplit split;
+    if (motionCount < kMinTripletsForHeldOutCheck) {
+        split.training = triplets;
+        return split;
+    }
+    std::vector<int> heldOutMiddles;
+    int motionIndex = 0;
+    for (const Triplet &t : triplets) {
+        if (t.first == t.last)
+            continue;
+        if (motionIndex++ % 4 == 2) {
+            split.heldOut.push_back(t);
+            heldOutMiddles.push_back(t.middle);
+        }
+    }
+    for (const Triplet &t : triplets) {
+        const bool heldOutMiddle = std::find(heldOutMiddles.begin(), heldOutMiddles.end(), t.middle) != heldOutMiddles.end();
+        // Identity triplets of a held-out middle go too: they would teach it.
+        if (!heldOutMiddle)
+            split.training.push_back(t);
+    }
+    return split;
+}
+
+RefinementCheck checkRefinement(InbetweenNet &net, const std::vector<cv::Mat> &images, const std::vector<Triplet> &heldOut,
                                 const TrainingSettings &settings, torch::Device device)
 {
     constexpr size_t kMaxChecked = 4;
-    std::vector<Triplet> motion;
-    for (const Triplet &t : triplets)
-        if (t.first != t.last)
-            motion.push_back(t);
     RefinementCheck check;
-    if (motion.empty())
+    if (heldOut.empty())
         return check;
     InferenceOptions options;
     options.mode = settings.mode; // the images are aligned already
     NetworkInterpolator model(net, device, settings.precision, TilingSettings{}, options);
-    const size_t n = std::min(kMaxChecked, motion.size());
+    const size_t n = std::min(kMaxChecked, heldOut.size());
     auto score = [&](const cv::Mat &predicted, const cv::Mat &target) {
         if (settings.mode == DrawingMode::Scan)
             return chamferTerms(predicted, target, kLineThreshold).chamfer() * kChamferScale;
@@ -143,14 +169,16 @@ RefinementCheck checkRefinement(InbetweenNet &net, const std::vector<cv::Mat> &i
         cv::subtract(predicted, target, diff, cv::noArray(), CV_64F);
         return diff.dot(diff) / double(diff.total() * size_t(diff.channels()));
     };
+    check.network = check.base = 0;
     for (size_t i = 0; i < n; ++i) {
-        const Triplet &t = motion[i * motion.size() / n];
+        const Triplet &t = heldOut[i * heldOut.size() / n];
         const cv::Mat &first = images[size_t(t.first)], &second = images[size_t(t.last)], &target = images[size_t(t.middle)];
         cv::Mat predicted = model.interpolate(first, second);
         cv::min(cv::max(predicted, 0.0), 1.0, predicted);
         check.network += score(predicted, target);
         check.base += score(NetworkInterpolator::residualBase(net->config(), first, second), target);
     }
+    check.triplets = int(n);
     check.network /= double(n);
     check.base /= double(n);
     check.accepted = check.network < check.base;
@@ -242,7 +270,12 @@ Status runTraining(const TrainingRequest &request, TrainingControl &control, con
                             std::min(roundUp16(settings.cropHeight), roundUp16(imageSize.height)));
         const auto prepared = trainingImages(request.drawings, settings);
         const std::shared_ptr<const std::vector<cv::Mat>> images = prepared.first;
-        const std::vector<Triplet> triplets = prepared.second;
+        const bool checksRefinement = settings.alignInputs && settings.network.residual;
+        const TripletSplit split = checksRefinement ? splitForRefinementCheck(prepared.second) : TripletSplit{prepared.second, {}};
+        const std::vector<Triplet> &triplets = split.training;
+        if (checksRefinement && split.heldOut.empty() && !resumeFrom)
+            note(TrainerText::tr("This cut has too few drawings to check the network's correction on drawings it did not learn; "
+                                 "generation will use the aligned drawings"));
         TripletSampler sampler(images, triplets, aug, settings.seed);
         if (resumeFrom && !info.rngState.empty() && !sampler.setRngState(info.rngState))
             note(TrainerText::tr("The stored random state could not be restored; augmentation starts a new sequence"));
@@ -283,9 +316,10 @@ Status runTraining(const TrainingRequest &request, TrainingControl &control, con
             if (request.checkpointPath.empty())
                 return Status::success();
             info.trainedSeconds = trainedBefore + elapsed();
-            if (settings.alignInputs && settings.network.residual) {
-                const RefinementCheck check = checkRefinement(net, *images, triplets, settings, request.device);
+            if (checksRefinement) {
+                const RefinementCheck check = checkRefinement(net, *images, split.heldOut, settings, request.device);
                 info.refinementAccepted = check.accepted;
+                info.refinementTriplets = check.triplets;
                 info.refinementScore = check.network;
                 info.baseScore = check.base;
             }

@@ -80,21 +80,36 @@ private:
 Status runTraining(const TrainingRequest &request, TrainingControl &control, const TrainingCallbacks &callbacks);
 
 // The refinement check (CheckpointInfo::refinementAccepted): the network's
-// output against its own base on the cut's motion triplets, whole drawings
-// without augmentation, scored as inbetweens are judged: chamfer distance at
-// the line threshold for line art, squared error for cels. The network is
-// trained on these very triplets, so this can only reject a correction that
-// does not even help where it was learned (minutes of training on a CPU
-// blur line art into grey haze, which a squared loss tolerates and a line
-// measure does not); it is no evidence that an accepted one generalises.
-// At most four triplets, spread over the cut, keep it to seconds. `images`
-// and `triplets` are what the sampler draws from (aligned already).
+// output against its own base on triplets of the cut held out of training,
+// whole drawings without augmentation, scored as inbetweens are judged:
+// chamfer distance at the line threshold for line art, squared error for
+// cels. Held out, because on the triplets it trains on a correction always
+// looks better than it is: a squared error falls there while real
+// inbetweens get worse (measured on colour cuts, docs/quality.md). A cut
+// too short to spare triplets (fewer than kMinTripletsForHeldOutCheck
+// motion triplets) cannot show that the correction generalises, and gets
+// the aligned drawings. `images` and `heldOut` are aligned already, as the
+// sampler's images.
 struct RefinementCheck {
-    bool accepted = true;       // network < base
-    double network = 0, base = 0; // mean scores, lower is better
+    bool accepted = false;          // checked on held-out triplets and network < base
+    int triplets = 0;               // held-out triplets checked on
+    double network = -1, base = -1; // mean scores, lower is better; −1: not checked
 };
-RefinementCheck checkRefinement(InbetweenNet &net, const std::vector<cv::Mat> &images, const std::vector<Triplet> &triplets,
+RefinementCheck checkRefinement(InbetweenNet &net, const std::vector<cv::Mat> &images, const std::vector<Triplet> &heldOut,
                                 const TrainingSettings &settings, torch::Device device);
+
+// Which of a cut's triplets (paperTriplets) the refinement check holds out
+// of training: every fourth motion triplet, starting with the third, when
+// there are at least kMinTripletsForHeldOutCheck; with each, the identity
+// triplet of its middle drawing, so that the drawing the check compares
+// with is never a training target. The split depends only on the number
+// of drawings, so a resumed run trains on the same triplets.
+constexpr int kMinTripletsForHeldOutCheck = 4;
+struct TripletSplit {
+    std::vector<Triplet> training;
+    std::vector<Triplet> heldOut;
+};
+TripletSplit splitForRefinementCheck(const std::vector<Triplet> &triplets);
 
 // Owns a training thread. Destroying it requests a stop and joins.
 class Trainer {

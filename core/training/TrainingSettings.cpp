@@ -170,7 +170,7 @@ std::optional<TrainingSettings> TrainingSettings::fromJson(const QJsonObject &o,
     bool ok = false;
     s.seed = o.value(QStringLiteral("seed")).toString().toULongLong(&ok);
     if (!ok) return fail("seed");
-    if (!number("checkpointIntervalSeconds", 1, 1e7, &s.checkpointIntervalSeconds)) return fail("checkpointIntervalSeconds");
+    if (!number("checkpointIntervalSeconds", kMinCheckpointIntervalSeconds, 1e7, &s.checkpointIntervalSeconds)) return fail("checkpointIntervalSeconds");
     for (auto [key, field] : {std::pair{"alignInputs", &s.alignInputs}, std::pair{"cleanOutput", &s.cleanOutput},
                                std::pair{"residual", &s.network.residual},
                                std::pair{"residualFromFirst", &s.network.residualFromFirst}}) {

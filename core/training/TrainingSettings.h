@@ -22,6 +22,10 @@ inline constexpr const char kDefaultPreset[] = "aligned";
 enum class Precision { Float32, BFloat16 };
 const char *precisionName(Precision p);
 
+// Shortest checkpoint interval a run accepts (and a checkpoint file may
+// state): saving more often than every second costs more than it saves.
+constexpr double kMinCheckpointIntervalSeconds = 1.0;
+
 struct TrainingSettings {
     std::string preset = kDefaultPreset;
     NetworkConfig network;
@@ -35,7 +39,7 @@ struct TrainingSettings {
     double rotationProbability = 0.0; // chance a sample is rotated rather than translated
     Precision precision = Precision::Float32;
     uint64_t seed = 1;
-    double checkpointIntervalSeconds = 180.0;
+    double checkpointIntervalSeconds = 180.0; // at least kMinCheckpointIntervalSeconds
     // Improvements over the paper (off in the paper's presets, see docs/quality.md):
     bool alignInputs = false;  // feed drawings warped halfway along optical flow
     bool cleanOutput = false;  // return near-white paper to white (scan mode)

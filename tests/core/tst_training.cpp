@@ -9,6 +9,7 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include <algorithm>
 #include <fstream>
 
 using namespace ib;
@@ -232,6 +233,47 @@ private Q_SLOTS:
             QCOMPARE(c.network, c.base);
             QVERIFY(!c.accepted);
         }
+        {
+            // Nothing held out: nothing shows the correction generalises.
+            InbetweenNet net = withOutputBias(s.network, -0.5f);
+            const RefinementCheck c = checkRefinement(net, {white, grey, white}, {}, s, torch::kCPU);
+            QVERIFY(!c.accepted);
+            QCOMPARE(c.triplets, 0);
+        }
+    }
+
+    // Which triplets the check holds out, worked out by hand from the rule
+    // "every fourth motion triplet from the third, with the identity
+    // triplet of its middle drawing, once there are four motion triplets".
+    void heldOutTripletsForTheRefinementCheck()
+    {
+        auto same = [](const Triplet &a, const Triplet &b) { return a.first == b.first && a.middle == b.middle && a.last == b.last; };
+        auto contains = [&](const std::vector<Triplet> &list, Triplet t) {
+            return std::any_of(list.begin(), list.end(), [&](const Triplet &u) { return same(u, t); });
+        };
+        // 5 drawings: 3 motion triplets, too few; everything trains.
+        TripletSplit five = splitForRefinementCheck(paperTriplets(5));
+        QVERIFY(five.heldOut.empty());
+        QCOMPARE(five.training.size(), size_t(3 + 5));
+        // 6 drawings: (2,3,4) is held out with (3,3,3).
+        TripletSplit six = splitForRefinementCheck(paperTriplets(6));
+        QCOMPARE(six.heldOut.size(), size_t(1));
+        QVERIFY(same(six.heldOut[0], {2, 3, 4}));
+        QCOMPARE(six.training.size(), size_t(4 + 6 - 2));
+        QVERIFY(!contains(six.training, {2, 3, 4}));
+        QVERIFY(!contains(six.training, {3, 3, 3}));
+        QVERIFY(contains(six.training, {1, 2, 3}));
+        QVERIFY(contains(six.training, {3, 4, 5}));
+        QVERIFY(contains(six.training, {4, 4, 4}));
+        // 14 drawings: 12 motion triplets, three held out.
+        TripletSplit fourteen = splitForRefinementCheck(paperTriplets(14));
+        QCOMPARE(fourteen.heldOut.size(), size_t(3));
+        QVERIFY(same(fourteen.heldOut[0], {2, 3, 4}));
+        QVERIFY(same(fourteen.heldOut[1], {6, 7, 8}));
+        QVERIFY(same(fourteen.heldOut[2], {10, 11, 12}));
+        QCOMPARE(fourteen.training.size(), size_t(12 + 14 - 6));
+        for (int middle : {3, 7, 11})
+            QVERIFY(!contains(fourteen.training, {middle, middle, middle}));
     }
 
     // A rejected correction: generation returns the aligned first drawing
