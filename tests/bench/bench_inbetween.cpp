@@ -448,13 +448,16 @@ private:
 struct PeakPoint {
     int channels = 0;
     int batch = 1, height = 0, width = 0;
-    double fp32 = 0, bf16Autocast = 0, bf16Native = 0; // GFLOP/s, best of the repeats
+    // GFLOP/s, best of the repeats; *Nhwc: the input in channels-last
+    // layout, as the network runs on the CPU (InbetweenNet::forward)
+    double fp32 = 0, fp32Nhwc = 0, bf16Autocast = 0, bf16AutocastNhwc = 0, bf16Native = 0;
 };
 
 struct Peak {
     std::vector<PeakPoint> points;
     double fp32 = 0, bf16 = 0;
     int fp32Channels = 0, bf16Channels = 0;
+    const char *fp32Path = "none";
     const char *bf16Path = "none";
     bool measured = false;
 };
@@ -463,8 +466,8 @@ enum class ConvVariant { Float32, BFloat16Autocast, BFloat16Native };
 
 // GFLOP/s of one c→c 3×3 stride-1 convolution, best of `repeats`
 // measurements of about `seconds` each, after a warm-up.
-double measureConv(int c, int batch, int h, int w, ConvVariant variant, const torch::Device &device, double seconds,
-                   int repeats)
+double measureConv(int c, int batch, int h, int w, ConvVariant variant, bool channelsLast, const torch::Device &device,
+                   double seconds, int repeats)
 {
     torch::manual_seed(1);
     torch::nn::Conv2d conv(torch::nn::Conv2dOptions(c, c, 3).stride(1).padding(1).bias(true));
@@ -474,8 +477,9 @@ double measureConv(int c, int batch, int h, int w, ConvVariant variant, const to
         conv->to(torch::kBFloat16);
     // Inputs as the network's hidden layers see them: bf16 activations
     // under autocast (the first layer's cast aside), fp32 otherwise.
-    const torch::Tensor x = torch::rand({batch, c, h, w}, torch::TensorOptions().device(device))
-                                .to(bf16 ? torch::kBFloat16 : torch::kFloat32);
+    torch::Tensor x = torch::rand({batch, c, h, w}, torch::TensorOptions().device(device)).to(bf16 ? torch::kBFloat16 : torch::kFloat32);
+    if (channelsLast)
+        x = x.contiguous(torch::MemoryFormat::ChannelsLast);
     torch::InferenceMode inference;
     std::optional<PrecisionScope> scope;
     if (variant == ConvVariant::BFloat16Autocast)
@@ -545,7 +549,9 @@ Peak measurePeak(const Options &o, const torch::Device &device, double seconds, 
     std::printf("   channels from the layer table at width 1; size = where they occur in a 1024x512 crop\n");
     std::printf("   bf16 autocast: fp32 weights, bf16 input, PrecisionScope (the network's path);\n");
     std::printf("   bf16 native: weights and input as at::kBFloat16 tensors, no autocast\n");
-    std::printf("   %8s %16s %10s %14s %13s\n", "channels", "batch x HxW", "fp32", "bf16 autocast", "bf16 native");
+    std::printf("   NHWC: the input in channels-last layout (as the network runs on the CPU), else NCHW\n");
+    std::printf("   %8s %16s %8s %10s %14s %11s %12s\n", "channels", "batch x HxW", "fp32", "fp32 NHWC", "bf16 autocast",
+                "bf16 NHWC", "bf16 native");
     for (const auto &[c, div] : counts) {
         PeakPoint p;
         p.channels = c;
@@ -554,27 +560,34 @@ Peak measurePeak(const Options &o, const torch::Device &device, double seconds, 
         auto flops = [&] { return 2.0 * 9.0 * c * c * double(p.height) * p.width * p.batch; };
         while (flops() < target / 2 && p.batch < 64)
             p.batch *= 2;
-        p.fp32 = measureConv(c, p.batch, p.height, p.width, ConvVariant::Float32, device, seconds, repeats);
-        p.bf16Autocast = measureConv(c, p.batch, p.height, p.width, ConvVariant::BFloat16Autocast, device, seconds, repeats);
-        p.bf16Native = measureConv(c, p.batch, p.height, p.width, ConvVariant::BFloat16Native, device, seconds, repeats);
+        auto conv = [&](ConvVariant v, bool nhwc) { return measureConv(c, p.batch, p.height, p.width, v, nhwc, device, seconds, repeats); };
+        p.fp32 = conv(ConvVariant::Float32, false);
+        p.fp32Nhwc = conv(ConvVariant::Float32, true);
+        p.bf16Autocast = conv(ConvVariant::BFloat16Autocast, false);
+        p.bf16AutocastNhwc = conv(ConvVariant::BFloat16Autocast, true);
+        p.bf16Native = conv(ConvVariant::BFloat16Native, false);
         char dims[48];
         std::snprintf(dims, sizeof dims, "%d x %dx%d", p.batch, p.height, p.width);
-        std::printf("   %8d %16s %10.1f %14.1f %13.1f\n", c, dims, p.fp32, p.bf16Autocast, p.bf16Native);
+        std::printf("   %8d %16s %8.1f %10.1f %14.1f %11.1f %12.1f\n", c, dims, p.fp32, p.fp32Nhwc, p.bf16Autocast,
+                    p.bf16AutocastNhwc, p.bf16Native);
         std::fflush(stdout);
-        if (p.fp32 > peak.fp32) {
-            peak.fp32 = p.fp32;
+        // The peak is the best this machine does, in whichever layout.
+        const double f = std::max(p.fp32, p.fp32Nhwc);
+        if (f > peak.fp32) {
+            peak.fp32 = f;
             peak.fp32Channels = c;
+            peak.fp32Path = p.fp32 >= p.fp32Nhwc ? "NCHW" : "NHWC";
         }
-        const double b = std::max(p.bf16Autocast, p.bf16Native);
+        const double b = std::max({p.bf16Autocast, p.bf16AutocastNhwc, p.bf16Native});
         if (b > peak.bf16) {
             peak.bf16 = b;
             peak.bf16Channels = c;
-            peak.bf16Path = p.bf16Autocast >= p.bf16Native ? "autocast" : "native";
+            peak.bf16Path = b == p.bf16Native ? "native" : b == p.bf16Autocast ? "autocast" : "autocast NHWC";
         }
         peak.points.push_back(p);
     }
-    std::printf("   peak fp32: %.1f GFLOP/s (%d channels); peak bf16: %.1f GFLOP/s (%d channels, %s); bf16/fp32 %.2fx\n",
-                peak.fp32, peak.fp32Channels, peak.bf16, peak.bf16Channels, peak.bf16Path,
+    std::printf("   peak fp32: %.1f GFLOP/s (%d channels, %s); peak bf16: %.1f GFLOP/s (%d channels, %s); bf16/fp32 %.2fx\n",
+                peak.fp32, peak.fp32Channels, peak.fp32Path, peak.bf16, peak.bf16Channels, peak.bf16Path,
                 peak.fp32 > 0 ? peak.bf16 / peak.fp32 : 0.0);
     return peak;
 }
@@ -905,13 +918,16 @@ QJsonObject peakJson(const Peak &p)
         j[qs("height")] = q.height;
         j[qs("width")] = q.width;
         j[qs("fp32_gflops")] = q.fp32;
+        j[qs("fp32_nhwc_gflops")] = q.fp32Nhwc;
         j[qs("bf16_autocast_gflops")] = q.bf16Autocast;
+        j[qs("bf16_autocast_nhwc_gflops")] = q.bf16AutocastNhwc;
         j[qs("bf16_native_gflops")] = q.bf16Native;
         points.append(j);
     }
     o[qs("points")] = points;
     o[qs("fp32_gflops")] = p.fp32;
     o[qs("fp32_channels")] = p.fp32Channels;
+    o[qs("fp32_path")] = qs(p.fp32Path);
     o[qs("bf16_gflops")] = p.bf16;
     o[qs("bf16_channels")] = p.bf16Channels;
     o[qs("bf16_path")] = qs(p.bf16Path);
@@ -1104,7 +1120,9 @@ int main(int argc, char **argv)
         for (const PeakPoint &p : peak.points) {
             const std::string c = std::to_string(p.channels) + " channels";
             checkFigure("peak fp32 " + c, p.fp32);
+            checkFigure("peak fp32 NHWC " + c, p.fp32Nhwc);
             checkFigure("peak bf16 autocast " + c, p.bf16Autocast);
+            checkFigure("peak bf16 autocast NHWC " + c, p.bf16AutocastNhwc);
             checkFigure("peak bf16 native " + c, p.bf16Native);
         }
         root[qs("peak")] = peakJson(peak);

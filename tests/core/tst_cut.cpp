@@ -87,6 +87,35 @@ private Q_SLOTS:
         QVERIFY(std::abs(t->at<cv::Vec3f>(0, 0)[0] - 32768.f / 65535.f) < 1e-6); // not truncated to 8 bit
     }
 
+    // Variants scanners and paint programs write: a CMYK JPEG, a palette
+    // PNG (fixtures in tests/data, see its README), a two-page TIFF.
+    void cmykPaletteAndPages()
+    {
+        const fs::path data = fs::path(qEnvironmentVariable("IB_SOURCE_DIR").toStdString()) / "tests/data";
+        auto cmyk = loadDrawing(data / "cmyk.jpg");
+        QVERIFY2(cmyk.ok(), cmyk.ok() ? "" : cmyk.status().message.c_str());
+        QCOMPARE(cmyk->type(), CV_32FC3);
+        QCOMPARE(cmyk->size(), cv::Size(8, 8));
+        for (int c = 0; c < 3; ++c) {
+            QVERIFY(cmyk->at<cv::Vec3f>(3, 0)[c] > 0.95f); // white stays white (not inverted)
+            QVERIFY(cmyk->at<cv::Vec3f>(3, 7)[c] < 0.05f); // black stays black
+        }
+        auto palette = loadDrawing(data / "palette.png");
+        QVERIFY2(palette.ok(), palette.ok() ? "" : palette.status().message.c_str());
+        QCOMPARE(palette->at<cv::Vec3f>(0, 0), cv::Vec3f(1, 1, 1));
+        QCOMPARE(palette->at<cv::Vec3f>(7, 0), cv::Vec3f(1, 0, 0)); // red, in RGB order
+
+        QTemporaryDir dir;
+        const fs::path pages = fs::path(dir.path().toStdString()) / "pages.tif";
+        const cv::Mat first(6, 5, CV_8UC3, cv::Scalar(255, 255, 255)), second(6, 5, CV_8UC3, cv::Scalar(0, 0, 0));
+        QVERIFY(cv::imwritemulti(pages.string(), std::vector<cv::Mat>{first, second}));
+        std::string note;
+        auto tiff = loadDrawing(pages, &note);
+        QVERIFY2(tiff.ok(), tiff.ok() ? "" : tiff.status().message.c_str());
+        QCOMPARE(tiff->at<cv::Vec3f>(2, 2), cv::Vec3f(1, 1, 1)); // the first page
+        QVERIFY2(contains(note, "has 2 pages; only the first is used") && contains(note, "pages.tif"), note.c_str());
+    }
+
     void japaneseAndSpacesInPath()
     {
         QTemporaryDir dir;

@@ -2,6 +2,7 @@
 // one backup, falling back to the backup, hostile files.
 
 #include "project/Project.h"
+#include "timing/Xdts.h"
 #include "training/TrainingSettings.h"
 
 #include <QFile>
@@ -319,6 +320,25 @@ private Q_SLOTS:
         QVERIFY(p->cutFolder.empty());
         QCOMPARE(p->generatedFactor, 4);
         QVERIFY(!p->timesheet.has_value());
+    }
+
+    // The fuzzers (tests/fuzz) start from these seeds; they must be files the
+    // readers accept, or the fuzzers would mostly explore refusals.
+    void fuzzSeedsAreValidFiles()
+    {
+        const fs::path corpus = fs::path(qEnvironmentVariable("IB_SOURCE_DIR").toStdString()) / "tests/fuzz/corpus";
+        const QByteArray projectBytes = readText(corpus / "project/sample.ibproj");
+        auto project = parseProject(projectBytes, "/seed/sample.ibproj");
+        QVERIFY2(project.ok(), project.status().message.c_str());
+        QVERIFY(project->timesheet.has_value());
+        QCOMPARE(project->timesheet->duration, 18);
+        std::string error;
+        const auto settings = project->trainingSettings(&error);
+        QVERIFY2(settings.has_value(), error.c_str());
+        QCOMPARE(settings->preset, std::string("aligned"));
+        auto sheet = parseXdts(readText(corpus / "xdts/sample.xdts"), "sample.xdts");
+        QVERIFY2(sheet.ok(), sheet.status().message.c_str());
+        QCOMPARE(sheet->duration, 18);
     }
 };
 
