@@ -552,7 +552,8 @@ Peak measurePeak(const Options &o, const torch::Device &device, double seconds, 
     std::printf("   NHWC: the input in channels-last layout (as the network runs on the CPU), else NCHW\n");
     std::printf("   %8s %16s %8s %10s %14s %11s %12s\n", "channels", "batch x HxW", "fp32", "fp32 NHWC", "bf16 autocast",
                 "bf16 NHWC", "bf16 native");
-    for (const auto &[c, div] : counts) {
+    for (const auto &entry : counts) {
+        const int c = entry.first, div = entry.second; // named, not bound: lambdas below capture them
         PeakPoint p;
         p.channels = c;
         p.height = std::max(16, 512 / div);
