@@ -60,7 +60,13 @@ if [ "$mode" = --check ]; then
     # Any sanitizer report fails the test that caused it.
     export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:detect_odr_violation=0}
     export UBSAN_OPTIONS=${UBSAN_OPTIONS:-halt_on_error=1:print_stacktrace=1}
-    exec ctest -j "$jobs" -L "core|fuzz" --output-on-failure --timeout 900
+    # Left out here (they run in --test): core.project and core.xdts, whose
+    # test executables crash under ASan before main, inside the static
+    # initialiser of libQt5Widgets (Debian's LibTorch loads OpenCV's highgui
+    # and with it Qt 5 next to our Qt 6); the readers they test are fuzzed
+    # here instead. core.crash, whose kill-and-resume loop outlasts QtTest's
+    # five-minute limit with the instrumented command-line tool.
+    exec ctest -j "$jobs" -L "core|fuzz" -E "^core\.(project|xdts|crash)$" --output-on-failure --timeout 900
 fi
 
 cmake -S "$here" -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo
