@@ -22,15 +22,6 @@ using namespace ib;
 
 namespace {
 
-// The CLI with one compute thread, as every test process here.
-void startCli(QProcess &p, const QStringList &arguments)
-{
-    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
-    env.insert(QStringLiteral("OMP_NUM_THREADS"), QStringLiteral("1"));
-    p.setProcessEnvironment(env);
-    p.start(test::cliPath(), QStringList(arguments) << QStringLiteral("--threads") << QStringLiteral("1"));
-}
-
 // Largest "iteration" of the JSON lines with the given event.
 int64_t lastIteration(const QByteArray &jsonLines, const QString &event)
 {
@@ -92,7 +83,7 @@ private Q_SLOTS:
         int kills = 0;
         for (int round = 0; round < 5; ++round) {
             QProcess p;
-            startCli(p, train);
+            test::startCli(p, train);
             QVERIFY(p.waitForStarted());
             QByteArray out;
             // Wait for the first checkpoint of this run, then a random moment.
@@ -127,7 +118,7 @@ private Q_SLOTS:
 
         // The last run finishes the target from where the kills left it.
         QProcess last;
-        startCli(last, train);
+        test::startCli(last, train);
         QVERIFY(last.waitForFinished(300000));
         QCOMPARE(last.exitStatus(), QProcess::NormalExit);
         QVERIFY2(last.exitCode() == 0, last.readAllStandardError().constData());
@@ -144,7 +135,7 @@ private Q_SLOTS:
         test::writeCut(cut.toStdString(), test::movingDisc({48, 40}, 5, 3, 5));
         const QString model = dir.filePath(QStringLiteral("model.ibm"));
         QProcess p;
-        startCli(p, {QStringLiteral("train"), cut, QStringLiteral("--model"), model, QStringLiteral("--preset"), QStringLiteral("quick"),
+        test::startCli(p, {QStringLiteral("train"), cut, QStringLiteral("--model"), model, QStringLiteral("--preset"), QStringLiteral("quick"),
                      QStringLiteral("--minutes"), QStringLiteral("10"), QStringLiteral("--progress"), QStringLiteral("json")});
         QVERIFY(p.waitForStarted());
         QByteArray out;
@@ -182,7 +173,7 @@ private Q_SLOTS:
 
         const QString out = dir.filePath(QStringLiteral("frames"));
         QProcess p;
-        startCli(p, {QStringLiteral("generate"), cut, QStringLiteral("--model"), model, QStringLiteral("--out"), out,
+        test::startCli(p, {QStringLiteral("generate"), cut, QStringLiteral("--model"), model, QStringLiteral("--out"), out,
                      QStringLiteral("--progress"), QStringLiteral("json")});
         QVERIFY(p.waitForStarted());
         QByteArray lines;

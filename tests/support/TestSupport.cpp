@@ -40,13 +40,18 @@ QString cliPath()
     return QProcessEnvironment::systemEnvironment().value(QStringLiteral("IB_CLI"), QStringLiteral("inbetween"));
 }
 
-ProcessResult runCli(const QStringList &arguments, int timeoutSeconds)
+void startCli(QProcess &p, const QStringList &arguments)
 {
-    QProcess p;
     QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
     env.insert(QStringLiteral("OMP_NUM_THREADS"), QStringLiteral("1"));
     p.setProcessEnvironment(env);
     p.start(cliPath(), QStringList(arguments) << QStringLiteral("--threads") << QStringLiteral("1"));
+}
+
+ProcessResult runCli(const QStringList &arguments, int timeoutSeconds)
+{
+    QProcess p;
+    startCli(p, arguments);
     ProcessResult r;
     if (!p.waitForFinished(timeoutSeconds * 1000)) {
         p.kill();

@@ -7,6 +7,8 @@
 #include <QString>
 #include <QStringList>
 
+class QProcess;
+
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -30,6 +32,9 @@ struct ProcessResult {
     QString out;
     QString err;
 };
+// Starts the CLI with arguments and one compute thread (tests run in
+// parallel), without waiting.
+void startCli(QProcess &process, const QStringList &arguments);
 // Runs the CLI with arguments and waits (timeout in seconds).
 ProcessResult runCli(const QStringList &arguments, int timeoutSeconds = 300);
 
