@@ -4,6 +4,7 @@
 add_library(core STATIC
     util/Status.h util/Text.h util/CancelToken.h
     io/AtomicFile.h io/AtomicFile.cpp
+    io/JsonText.h io/JsonText.cpp
     io/ImageIo.h io/ImageIo.cpp
     io/Cut.h io/Cut.cpp
     net/LayerTable.h net/LayerTable.cpp

@@ -1,5 +1,6 @@
 #include "project/Project.h"
 #include "io/AtomicFile.h"
+#include "io/JsonText.h"
 #include "timing/Xdts.h"
 #include "training/TrainingSettings.h"
 #include "util/Text.h"
@@ -191,7 +192,7 @@ Result<Project> parseProject(const QByteArray &bytes, const std::filesystem::pat
     if (bytes.trimmed().isEmpty())
         return r.fail(ProjectText::tr("the file is empty"));
     QJsonParseError error;
-    const QJsonDocument document = QJsonDocument::fromJson(bytes, &error);
+    const QJsonDocument document = parseUserJson(bytes, &error);
     if (error.error != QJsonParseError::NoError)
         return r.fail(ProjectText::tr("the file is damaged or truncated (%1 at byte %2)").arg(error.errorString()).arg(error.offset));
     if (!document.isObject() || document.object().value(QStringLiteral("format")).toString() != kFormatName)

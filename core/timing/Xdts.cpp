@@ -1,5 +1,6 @@
 #include "timing/Xdts.h"
 #include "io/AtomicFile.h"
+#include "io/JsonText.h"
 #include "util/Text.h"
 
 #include <QCoreApplication>
@@ -383,7 +384,7 @@ Result<Timesheet> parseXdts(const QByteArray &input, const std::filesystem::path
         return r.failWhole(XdtsText::tr("the file ends after its first line"));
     const QByteArray json = bytes.mid(newline + 1);
     QJsonParseError error;
-    const QJsonDocument document = QJsonDocument::fromJson(json, &error);
+    const QJsonDocument document = parseUserJson(json, &error);
     if (error.error != QJsonParseError::NoError)
         return r.failWhole(XdtsText::tr("the data is damaged or truncated (%1 at byte %2)")
                                .arg(error.errorString()).arg(error.offset + newline + 1));

@@ -285,6 +285,31 @@ private Q_SLOTS:
         QCOMPARE(first[QStringLiteral("timeTableHeaders")].toArray()[1].toObject(), dialogueHeader);
     }
 
+    void byteOrderMarksInsideTheData()
+    {
+        // Found by the fuzzer: Qt's parser drops a raw U+FEFF at the start of a
+        // string and cannot find a key that starts with one, so a sheet kept
+        // such a key as an unknown extra and wrote a second "timeTableHeaders"
+        // that broke the next reading. The marks are now dropped on reading:
+        // the BOM-prefixed key below is the cell header, raw and escaped marks
+        // vanish from drawing names, and the sheet reads back the same.
+        const QByteArray bom("\xEF\xBB\xBF");
+        const QByteArray file = "exchangeDigitalTimeSheet Save Data\n{\"timeTables\":[{\"duration\":3,\"fields\":[{\"fieldId\":0,"
+                                "\"tracks\":[{\"trackNo\":0,\"frames\":[" + entry(0, "\"\\ufeff1\"") + "," + entry(1, "\"2" + bom + "\"") + "]}]}],"
+                                "\"" + bom + "timeTableHeaders\":[{\"fieldId\":0,\"names\":[\"" + bom + "BOOK\"]}]}]}";
+        const Timesheet sheet = parseOk(file);
+        QCOMPARE(sheet.columns.size(), size_t(1));
+        QCOMPARE(sheet.columns[0].name, std::string("BOOK"));
+        QCOMPARE(textOf(sheet.columns[0]), QStringLiteral("1 2 2"));
+        auto bytes = xdtsBytes(sheet);
+        QVERIFY(bytes.ok());
+        QVERIFY(!bytes->contains(bom));
+        const Timesheet again = parseOk(*bytes);
+        QCOMPARE(again.columns[0].name, std::string("BOOK"));
+        QCOMPARE(again.columns[0].cells, sheet.columns[0].cells);
+        QCOMPARE(again.duration, 3);
+    }
+
     void hostile_data()
     {
         QTest::addColumn<QByteArray>("file");

@@ -6,6 +6,10 @@
 # corpus/NAME, writing what it discovers to the build folder, never to the
 # sources.
 set(IB_FUZZ_SECONDS 30 CACHE STRING "Seconds each fuzz test runs")
+# A fixed seed makes a CI run repeat the same search, so a failure there is
+# reproducible and not a matter of luck; 0 lets libFuzzer pick one, for
+# longer exploratory runs (found inputs then go into corpus/ as seeds).
+set(IB_FUZZ_SEED 1 CACHE STRING "libFuzzer -seed for the fuzz tests (0: random)")
 
 foreach(name image xdts project)
     add_executable(fuzz-${name} fuzz_${name}.cpp)
@@ -18,7 +22,7 @@ foreach(name image xdts project)
     # OpenCV's pixel limit is lowered so that huge (valid) headers are
     # refused by the decoder quickly instead of being decoded for seconds.
     add_test(NAME fuzz.${name}
-             COMMAND fuzz-${name} -max_total_time=${IB_FUZZ_SECONDS} -timeout=10 -rss_limit_mb=2048
+             COMMAND fuzz-${name} -seed=${IB_FUZZ_SEED} -max_total_time=${IB_FUZZ_SECONDS} -timeout=10 -rss_limit_mb=2048
                      -max_len=65536 -print_final_stats=1 -artifact_prefix=${CMAKE_CURRENT_BINARY_DIR}/crash-${name}-
                      ${found} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name})
     set_tests_properties(fuzz.${name} PROPERTIES LABELS fuzz TIMEOUT 600
