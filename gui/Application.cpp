@@ -1,4 +1,5 @@
 #include "Application.h"
+#include "FrameCache.h"
 #include "MainWindow.h"
 
 #include "net/Device.h"
@@ -11,6 +12,7 @@
 #include <QTimer>
 
 #include <cstdio>
+#include <memory>
 #include <unistd.h>
 #include <QLibraryInfo>
 #include <QLocale>
@@ -34,6 +36,55 @@ double processAgeSeconds()
     const double start = fields[19].toDouble() / double(sysconf(_SC_CLK_TCK));
     return uptime.readAll().split(' ').value(0).toDouble() - start;
 }
+// Benchmark hook (IB_STARTUP_BENCHMARK set; tools/startup-benchmark.sh):
+// reports on stderr when the main window has painted for the first time
+// and, when a cut was named, when its first drawing is on screen, then
+// quits. Times count from main() and from the process start, which
+// includes loading the shared libraries.
+class StartupProbe : public QObject {
+public:
+    StartupProbe(MainWindow *window, const QElapsedTimer &sinceMain, bool waitForDrawing)
+        : m_window(window), m_sinceMain(sinceMain), m_waitForDrawing(waitForDrawing)
+    {
+        window->installEventFilter(this);
+        if (waitForDrawing) {
+            QObject::connect(window->frameCache(), &FrameCache::frameReady, this, [this] {
+                // The decoded drawing is shown by the window's own handler of
+                // this signal; report after the repaint that follows.
+                QTimer::singleShot(0, this, [this] {
+                    m_window->repaint();
+                    report("first drawing shown");
+                    QCoreApplication::quit();
+                });
+            }, Qt::QueuedConnection);
+        }
+    }
+
+protected:
+    bool eventFilter(QObject *watched, QEvent *event) override
+    {
+        if (!m_painted && watched == m_window && event->type() == QEvent::Paint) {
+            m_painted = true;
+            QTimer::singleShot(0, this, [this] {
+                report("window painted");
+                if (!m_waitForDrawing)
+                    QCoreApplication::quit();
+            });
+        }
+        return false;
+    }
+
+private:
+    void report(const char *what) const
+    {
+        std::fprintf(stderr, "%s %lld ms after main(), %.2f s after the process started\n", what,
+                     static_cast<long long>(m_sinceMain.elapsed()), processAgeSeconds());
+    }
+    MainWindow *m_window;
+    const QElapsedTimer &m_sinceMain;
+    bool m_waitForDrawing;
+    bool m_painted = false;
+};
 } // namespace
 
 int defaultComputeThreads() { return std::max(1, physicalCoreCount() - 1); }
@@ -87,15 +138,10 @@ int runStudio(int argc, char **argv)
     configureThreads(n);
 
     MainWindow window;
+    std::unique_ptr<StartupProbe> probe;
+    if (qEnvironmentVariableIsSet("IB_STARTUP_BENCHMARK"))
+        probe = std::make_unique<StartupProbe>(&window, sinceMain, !parser.positionalArguments().isEmpty());
     window.show();
-    if (qEnvironmentVariableIsSet("IB_STARTUP_BENCHMARK")) {
-        // Benchmark hook: report when the window is up, then quit.
-        QTimer::singleShot(0, &app, [&] {
-            std::fprintf(stderr, "window shown %lld ms after main(), %.2f s after the process started\n",
-                         static_cast<long long>(sinceMain.elapsed()), processAgeSeconds());
-            QCoreApplication::quit();
-        });
-    }
     const QStringList paths = parser.positionalArguments();
     if (paths.size() == 1)
         window.openPath(paths.front());
