@@ -6,8 +6,10 @@
 #                           generate it with the command-line tool instead)
 #   tools/build.sh --test   install what is missing, build, run every test
 #   tools/build.sh --check  the engine's tests under AddressSanitizer and
-#                           UndefinedBehaviorSanitizer, and the fuzzers for
-#                           the file readers (clang, in build-check/)
+#                           UndefinedBehaviorSanitizer, the fuzzers for the
+#                           file readers (clang, in build-check/), and the
+#                           threaded engine tests under ThreadSanitizer
+#                           (in build-tsan/)
 #
 # Packages come from Debian 12. Needs root (or sudo) only when something is
 # missing. BUILD_DIR (default ./build) and JOBS (default: cores) can be set.
@@ -66,7 +68,20 @@ if [ "$mode" = --check ]; then
     # and with it Qt 5 next to our Qt 6); the readers they test are fuzzed
     # here instead. core.crash, whose kill-and-resume loop outlasts QtTest's
     # five-minute limit with the instrumented command-line tool.
-    exec ctest -j "$jobs" -L "core|fuzz" -E "^core\.(project|xdts|crash)$" --output-on-failure --timeout 900
+    ctest -j "$jobs" -L "core|fuzz" -E "^core\.(project|xdts|crash)$" --output-on-failure --timeout 900
+
+    # The engine's threads under ThreadSanitizer, in a third tree: the
+    # trainer with its data-preparation thread, pause and resume, and
+    # generation. (Tests that start the command-line tool are left out:
+    # TSan's runtime aborts in the clone() that QProcess uses.) The few
+    # reports from uninstrumented third-party code are in tests/tsan.supp.
+    tsan_dir=${TSAN_BUILD_DIR:-$here/build-tsan}
+    CC=clang CXX=clang++ cmake -S "$here" -B "$tsan_dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+        -DIB_BUILD_GUI=OFF -DIB_SANITIZE_THREAD=ON
+    cmake --build "$tsan_dir" -j "$jobs" --target test_core_training test_core_generation test_core_soak
+    cd "$tsan_dir"
+    export TSAN_OPTIONS=${TSAN_OPTIONS:-halt_on_error=1:report_signal_unsafe=0:suppressions=$here/tests/tsan.supp}
+    exec ctest -j "$jobs" -R "^core\.(training|generation|soak)$" --output-on-failure --timeout 900
 fi
 
 cmake -S "$here" -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo

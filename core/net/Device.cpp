@@ -1,5 +1,7 @@
 #include "net/Device.h"
 
+#include <opencv2/core.hpp>
+
 #include <QCoreApplication>
 
 #include <fstream>
@@ -51,6 +53,9 @@ void configureThreads(int threads)
     static bool configured = false;
     const int n = threads > 0 ? threads : physicalCoreCount();
     torch::set_num_threads(n);
+    // OpenCV's pool (flow, resizing, decoding) gets the same budget, not one
+    // thread per logical CPU of its own next to LibTorch's.
+    cv::setNumThreads(n);
     if (!configured) {
         // Inter-op parallelism is only settable once, before any parallel work.
         try {

@@ -15,7 +15,8 @@ Result<torch::Device> resolveDevice(const std::string &name);
 // Physical cores (not hyper-threads) of this machine.
 int physicalCoreCount();
 
-// Sets LibTorch's intra-op thread count once per process; 0 = physical cores.
+// Sets LibTorch's intra-op thread count, and OpenCV's, for the whole
+// process; 0 = physical cores.
 // Oversubscribing (more threads than free cores) slows training by an order
 // of magnitude on small machines, so this is the single place that decides.
 void configureThreads(int threads);

@@ -35,6 +35,17 @@
 using namespace ib;
 namespace fs = std::filesystem;
 
+// Under AddressSanitizer freed memory waits in a quarantine and is not
+// returned, so resident memory grows by design; LeakSanitizer checks for
+// leaks there instead. (ThreadSanitizer's shadow memory likewise.)
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+#define IB_SANITIZED_ALLOCATOR 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer)
+#define IB_SANITIZED_ALLOCATOR 1
+#endif
+#endif
+
 namespace {
 
 // Resident and peak resident memory of this process, in MiB.
@@ -196,6 +207,10 @@ private Q_SLOTS:
             highest = std::max(highest, rounds[i].rssMiB);
         qInfo("soak: resident after round 2 %.1f MiB, after the last %.1f MiB (%+.1f), highest %.1f; peak %.1f MiB",
               settled, last, last - settled, highest, statusMiB("VmHWM:"));
+#ifdef IB_SANITIZED_ALLOCATOR
+        qInfo("soak: resident memory not judged under a sanitizer (its allocator keeps freed memory)");
+        return;
+#endif
         const double allowance = std::max(16.0, 0.03 * settled);
         QVERIFY2(last - settled <= allowance,
                  qPrintable(QStringLiteral("resident memory grew from %1 to %2 MiB over %3 rounds")
