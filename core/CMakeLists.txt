@@ -16,6 +16,7 @@ add_library(core STATIC
     training/Augmentation.h training/Augmentation.cpp
     training/Precision.h
     training/Checkpoint.h training/Checkpoint.cpp
+    training/ThreadTuner.h training/ThreadTuner.cpp
     training/Trainer.h training/Trainer.cpp
     generation/Interpolator.h
     generation/NetworkInterpolator.h generation/NetworkInterpolator.cpp

@@ -1,4 +1,5 @@
 #include "training/Trainer.h"
+#include "training/ThreadTuner.h"
 #include "net/TensorImage.h"
 #include "training/Augmentation.h"
 #include "evaluation/Metrics.h"
@@ -281,6 +282,17 @@ Status runTraining(const TrainingRequest &request, TrainingControl &control, con
             note(TrainerText::tr("The stored random state could not be restored; augmentation starts a new sequence"));
         BatchPrefetcher prefetcher(std::move(sampler), settings.batchSize, 3);
 
+        // The tuner may change this thread's intra-op count; later threads
+        // of the process start from the configured one again.
+        const int configuredThreads = torch::get_num_threads();
+        struct RestoreThreads {
+            int threads;
+            ~RestoreThreads() { torch::set_num_threads(threads); }
+        } restoreThreads{configuredThreads};
+        ThreadTunerOptions tunerOptions;
+        tunerOptions.maxThreads = request.adaptiveThreads && request.device.is_cpu() ? configuredThreads : 1;
+        ThreadTuner tuner(tunerOptions);
+
         const Clock::time_point start = Clock::now();
         double pausedSeconds = 0;
         auto elapsed = [&] { return secondsSince(start) - pausedSeconds; };
@@ -363,6 +375,7 @@ Status runTraining(const TrainingRequest &request, TrainingControl &control, con
             }
 
             Batch batch = prefetcher.pop();
+            const Clock::time_point stepStart = Clock::now(); // compute only, not the wait for data
             const torch::Tensor first = batch.first.to(request.device);
             const torch::Tensor second = batch.second.to(request.device);
             const torch::Tensor target = batch.target.to(request.device);
@@ -379,6 +392,9 @@ Status runTraining(const TrainingRequest &request, TrainingControl &control, con
             info.rngState = batch.rngStateAfter;
 
             const double lossValue = loss.item<double>();
+            const int threads = tuner.onStep(secondsSince(stepStart), elapsed());
+            if (threads != torch::get_num_threads())
+                torch::set_num_threads(threads);
             if (!std::isfinite(lossValue))
                 return Status::failure(toStd(TrainerText::tr("Training diverged at iteration %1 (the loss is not a number); "
                                                              "try a lower learning rate").arg(info.iteration)));

@@ -45,6 +45,10 @@ struct TrainingRequest {
     double maxSeconds = 0;        // this run's wall time; 0 = no limit
     torch::Device device = torch::kCPU;
     double previewIntervalSeconds = 0; // 0 = no previews
+    // On the CPU, let the run lower (and raise again, up to the count
+    // configureThreads set) its intra-op threads when its steps run faster
+    // so: a machine shared with other work (ThreadTuner.h).
+    bool adaptiveThreads = true;
 };
 
 struct TrainingCallbacks {

@@ -601,6 +601,7 @@ struct TrainResult {
     std::string preset;
     Precision precision = Precision::Float32;
     bool busy = false;
+    bool adaptiveThreads = false;
     int batch = 0, cropWidth = 0, cropHeight = 0;
     int steps = 0;              // timed steps (after the warm-up)
     double stepSeconds = 0;
@@ -613,15 +614,20 @@ struct TrainResult {
 int roundUp16(int v) { return (v + 15) / 16 * 16; }
 
 // Steps of runTraining (prefetcher, autocast, loss, Adam: the app's code)
-// timed from its progress reports, after `warmup` steps.
+// timed from its progress reports, after `warmup` steps and at least
+// `warmupSeconds` (time for the thread tuner to settle when `adaptive`).
+// Without `adaptive` the thread count stays the configured one, so the
+// figures are the machine's and comparable with the peak.
 TrainResult measureTraining(const std::string &preset, Precision precision, int batch, cv::Size crop,
                             const std::shared_ptr<const std::vector<cv::Mat>> &drawings, const torch::Device &device,
-                            int warmup, int minSteps, double seconds, bool busy)
+                            int warmup, int minSteps, double seconds, bool busy, bool adaptive = false,
+                            double warmupSeconds = 0)
 {
     TrainResult r;
     r.preset = preset;
     r.precision = precision;
     r.busy = busy;
+    r.adaptiveThreads = adaptive;
     TrainingSettings settings = *presetSettings(preset);
     settings.precision = precision;
     settings.batchSize = batch;
@@ -638,13 +644,14 @@ TrainResult measureTraining(const std::string &preset, Precision precision, int 
     request.drawings = drawings;
     request.settings = settings;
     request.device = device;
+    request.adaptiveThreads = adaptive;
     TrainingControl control;
     int64_t startIteration = -1, lastIteration = -1;
     double startSeconds = 0, lastSeconds = 0;
     bool done = false;
     TrainingCallbacks callbacks;
     callbacks.onProgress = [&](const TrainingProgress &p) {
-        if (done || p.iteration < warmup)
+        if (done || p.iteration < warmup || p.elapsedSeconds < warmupSeconds)
             return;
         if (startIteration < 0) {
             startIteration = p.iteration;
@@ -1174,7 +1181,7 @@ int main(int argc, char **argv)
     std::map<std::string, TrainResult> idleFp32; // by preset, for the data section
     QJsonArray trainingJson;
     auto printTrain = [&](const TrainResult &r, const TrainResult *idle) {
-        const std::string what = std::string(r.busy ? "busy " : "") + "training " + r.preset + " " + precisionName(r.precision);
+        const std::string what = std::string(r.busy ? "busy " : "") + (r.adaptiveThreads ? "adaptive " : "") + "training " + r.preset + " " + precisionName(r.precision);
         if (!r.error.empty())
             problems.push_back(what + ": " + r.error);
         else
@@ -1231,16 +1238,25 @@ int main(int argc, char **argv)
                 std::printf("   could not start the spinning process\n");
             } else {
                 QJsonArray busyJson;
-                for (const TrainConfig &c : trainConfigs) {
-                    for (Precision p : {Precision::Float32, Precision::BFloat16}) {
-                        TrainResult r =
-                            measureTraining(c.preset, p, c.batch, c.crop, drawings, device, c.warmup, c.minSteps, c.seconds, true);
-                        const TrainResult &base = idle[c.preset + precisionName(p)];
-                        printTrain(r, &base);
-                        QJsonObject j = trainJson(r, peak);
-                        if (r.error.empty() && base.error.empty() && base.samplesPerSecond > 0)
-                            j[qs("ratio_to_idle")] = r.samplesPerSecond / base.samplesPerSecond;
-                        busyJson.append(j);
+                // Fixed: the configured threads throughout. Adaptive: as the
+                // app trains (TrainingRequest::adaptiveThreads), timed once
+                // the thread tuner has had time to settle.
+                for (bool adaptive : {false, true}) {
+                    std::printf("   %s\n", adaptive ? "adaptive threads (the app's default; timed after the tuner settles):"
+                                                    : "fixed threads (as configured):");
+                    for (const TrainConfig &c : trainConfigs) {
+                        for (Precision p : {Precision::Float32, Precision::BFloat16}) {
+                            const double settle = adaptive ? (o.quick ? 5.0 : c.preset == "quick" ? 20.0 : 60.0) : 0.0;
+                            TrainResult r = measureTraining(c.preset, p, c.batch, c.crop, drawings, device, c.warmup, c.minSteps,
+                                                            c.seconds, true, adaptive, settle);
+                            const TrainResult &base = idle[c.preset + precisionName(p)];
+                            printTrain(r, &base);
+                            QJsonObject j = trainJson(r, peak);
+                            j[qs("adaptive_threads")] = adaptive;
+                            if (r.error.empty() && base.error.empty() && base.samplesPerSecond > 0)
+                                j[qs("ratio_to_idle")] = r.samplesPerSecond / base.samplesPerSecond;
+                            busyJson.append(j);
+                        }
                     }
                 }
                 root[qs("training_busy")] = busyJson;

@@ -5,7 +5,7 @@
 // the allocator's and oneDNN's caches.
 //
 // IB_SOAK_SECONDS sets the time (default 40; a longer run prints the same
-// table). The figures are printed to the test log:
+// table and raises QtTest's five-minute limit to fit). The figures are printed to the test log:
 //   ctest -R core.soak -V
 #include "TestSupport.h"
 
@@ -218,5 +218,17 @@ private Q_SLOTS:
     }
 };
 
-QTEST_GUILESS_MAIN(TestSoak)
+// QtTest's watchdog ends a test function after five minutes; a longer soak
+// asked for with IB_SOAK_SECONDS gets the time it needs, plus ten minutes.
+int main(int argc, char **argv)
+{
+    bool ok = false;
+    const int seconds = qEnvironmentVariableIntValue("IB_SOAK_SECONDS", &ok);
+    if (ok && seconds > 0 && !qEnvironmentVariableIsSet("QTEST_FUNCTION_TIMEOUT"))
+        qputenv("QTEST_FUNCTION_TIMEOUT", QByteArray::number((qint64(seconds) + 600) * 1000));
+    QCoreApplication app(argc, argv);
+    TestSoak test;
+    QTEST_SET_MAIN_SOURCE_PATH
+    return QTest::qExec(&test, argc, argv);
+}
 #include "tst_soak.moc"
