@@ -27,6 +27,7 @@
 
 #include <malloc.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <future>
@@ -190,22 +191,28 @@ private Q_SLOTS:
             // what remains is live data (or a leak), not allocator slack.
             malloc_trim(0);
             rounds.push_back({elapsed(), statusMiB("VmRSS:")});
+            qInfo("  round %2zu  at %6.1f s  paused at iteration %lld  resident %7.1f MiB", rounds.size(),
+                  rounds.back().seconds, static_cast<long long>(pausedAt), rounds.back().rssMiB);
         }
 
         QVERIFY(rounds.size() >= 4);
         qInfo("soak: %zu rounds of train (pause, resume) + generate x2 + export in %.1f s, sample cut at 320x200",
               rounds.size(), rounds.back().seconds);
-        for (size_t i = 0; i < rounds.size(); ++i)
-            qInfo("  round %2zu  at %6.1f s  resident %7.1f MiB", i + 1, rounds[i].seconds, rounds[i].rssMiB);
         // From the second round on (the first fills the caches), resident
         // memory may wander by the allocator's noise but not grow with
         // the number of rounds.
         const double settled = rounds[1].rssMiB;
-        const double last = rounds.back().rssMiB;
+        // The last rounds' median, so that one round caught mid-allocation
+        // does not decide.
+        std::vector<double> lastRounds;
+        for (size_t i = rounds.size() - 3; i < rounds.size(); ++i)
+            lastRounds.push_back(rounds[i].rssMiB);
+        std::sort(lastRounds.begin(), lastRounds.end());
+        const double last = lastRounds[1];
         double highest = settled;
         for (size_t i = 1; i < rounds.size(); ++i)
             highest = std::max(highest, rounds[i].rssMiB);
-        qInfo("soak: resident after round 2 %.1f MiB, after the last %.1f MiB (%+.1f), highest %.1f; peak %.1f MiB",
+        qInfo("soak: resident after round 2 %.1f MiB, over the last three rounds (median) %.1f MiB (%+.1f), highest %.1f; peak %.1f MiB",
               settled, last, last - settled, highest, statusMiB("VmHWM:"));
 #ifdef IB_SANITIZED_ALLOCATOR
         qInfo("soak: resident memory not judged under a sanitizer (its allocator keeps freed memory)");
