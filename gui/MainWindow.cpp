@@ -396,6 +396,7 @@ void MainWindow::createActions()
     });
     add(QStringLiteral("save"), tr("&Save Project"), {QKeySequence::Save}, [this] { saveProjectNow(); });
     add(QStringLiteral("export"), tr("&Export…"), {QKeySequence(Qt::CTRL | Qt::Key_E)}, [this] { showExportDialog(); });
+    add(QStringLiteral("cancelExport"), tr("Cancel E&xport"), {}, [this] { cancelExport(); });
     add(QStringLiteral("preferences"), tr("Pre&ferences…"), {QKeySequence::Preferences}, [this] { showPreferences(); });
     add(QStringLiteral("quit"), tr("&Quit"), {QKeySequence::Quit}, [this] { close(); });
 
@@ -480,6 +481,7 @@ void MainWindow::createMenus()
     file->addAction(action(QStringLiteral("importXdts")));
     file->addAction(action(QStringLiteral("save")));
     file->addAction(action(QStringLiteral("export")));
+    file->addAction(action(QStringLiteral("cancelExport")));
     file->addSeparator();
     file->addAction(action(QStringLiteral("preferences")));
     file->addAction(action(QStringLiteral("quit")));
@@ -1221,6 +1223,7 @@ void MainWindow::updateActions()
     action(QStringLiteral("generate2"))->setEnabled(open && !busy && hasModel());
     action(QStringLiteral("generate4"))->setEnabled(open && !busy && hasModel());
     action(QStringLiteral("cancelGeneration"))->setEnabled(busy);
+    action(QStringLiteral("cancelExport"))->setEnabled(m_export->running());
     for (int f : {2, 4}) {
         QAction *a = action(QStringLiteral("useResult%1").arg(f));
         a->setEnabled(open && !busy && QDir(resultFolder(f)).exists(QStringLiteral("0001.png")));
@@ -1397,6 +1400,10 @@ void MainWindow::generate(int factor)
 }
 
 void MainWindow::cancelGeneration() { m_generation->cancel(); }
+
+// Stops after the frame being written; the files of an earlier export to
+// the same place stay as they were (core/export writes temporary names).
+void MainWindow::cancelExport() { m_export->cancel(); }
 
 QString MainWindow::resultFolder(int factor) const
 {
@@ -1582,12 +1589,14 @@ bool MainWindow::startExport(const ExportChoice &choice)
     m_jobProgress->setRange(0, 0);
     m_jobProgress->setFormat(tr("Exporting…"));
     setStatus(tr("Exporting to %1…").arg(QDir::toNativeSeparators(choice.destination)));
+    updateActions();
     return true;
 }
 
 void MainWindow::onExportFinished(const ExportOutcome &outcome)
 {
     m_jobProgress->setVisible(false);
+    updateActions();
     if (outcome.ok) {
         setStatus(tr("Exported %n file(s)", "", int(outcome.files.size())), 0);
     } else {

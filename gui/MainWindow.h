@@ -101,6 +101,7 @@ public Q_SLOTS:
     void stopTraining();
     void generate(int factor);
     void cancelGeneration();
+    void cancelExport();
     // Shows an earlier ×2 or ×4 result (what export then writes).
     void useResult(int factor);
     void showExportDialog();

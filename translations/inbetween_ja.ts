@@ -2174,6 +2174,10 @@ Run &apos;inbetween COMMAND --help&apos; for the options of a command.</source>
         <source>The language changes the next time Inbetween Studio starts.</source>
         <translation>言語は中割りスタジオの次回起動時に切り替わります。</translation>
     </message>
+    <message>
+        <source>Cancel E&amp;xport</source>
+        <translation>書き出しを中止(&amp;X)</translation>
+    </message>
 </context>
 <context>
     <name>ib::OnionSkinPanel</name>

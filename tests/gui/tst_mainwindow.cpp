@@ -297,6 +297,35 @@ private Q_SLOTS:
             QVERIFY(exported.wait(120000));
             QVERIFY(exported.takeFirst().first().value<ExportOutcome>().ok);
             QVERIFY(QFileInfo::exists(QDir(choice.destination).filePath(QStringLiteral("t_0009.tif"))));
+            // Cancel Export: enabled while an export runs; cancelling a
+            // re-export into the first folder leaves its files as they were
+            // and no temporary files. (The core test cancels mid-sequence;
+            // here the worker may also finish first, writing the same bytes.)
+            {
+                ExportChoice again;
+                again.kind = ExportChoice::Kind::PngSequence;
+                again.destination = exportDir;
+                again.prefix = QStringLiteral("c001");
+                const QStringList before = QDir(exportDir).entryList(QDir::Files, QDir::Name);
+                QFile firstFile(QDir(exportDir).filePath(QStringLiteral("c001_0002.png")));
+                QVERIFY(firstFile.open(QIODevice::ReadOnly));
+                const QByteArray firstBytes = firstFile.readAll();
+                firstFile.close();
+                QVERIFY(!w.action(QStringLiteral("cancelExport"))->isEnabled());
+                QVERIFY(w.startExport(again));
+                QVERIFY(w.action(QStringLiteral("cancelExport"))->isEnabled());
+                w.action(QStringLiteral("cancelExport"))->trigger();
+                QVERIFY(exported.wait(120000));
+                const auto cancelled = exported.takeFirst().first().value<ExportOutcome>();
+                QVERIFY(cancelled.cancelled || cancelled.ok);
+                qInfo("re-export %s", cancelled.cancelled ? "cancelled" : "finished before the cancel arrived");
+                if (cancelled.cancelled)
+                    QVERIFY(!cancelled.message.isEmpty());
+                QCOMPARE(QDir(exportDir).entryList(QDir::Files, QDir::Name), before);
+                QVERIFY(firstFile.open(QIODevice::ReadOnly));
+                QCOMPARE(firstFile.readAll(), firstBytes);
+                QVERIFY(!w.action(QStringLiteral("cancelExport"))->isEnabled());
+            }
             // The MP4 preview where this OpenCV can write one.
             std::string why;
             if (mp4ExportAvailable(&why)) {
