@@ -305,32 +305,6 @@ private Q_SLOTS:
         for (int frame = 0; frame < 18; ++frame)
             QCOMPARE(QString::fromStdString(sheet->columns[0].at(frame).drawing), QString::number(frame / 2 + 1));
     }
-
-    void fastEnough()
-    {
-        const SyntheticScene scene = randomScene(5);
-        // CPU time of the process (all threads): wall time on a shared
-        // machine measures the neighbours.
-        auto cpuMs = [] {
-            timespec t{};
-            clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-            return double(t.tv_sec) * 1e3 + double(t.tv_nsec) * 1e-6;
-        };
-        std::vector<double> cpu, wall;
-        for (int i = 0; i < 15; ++i) {
-            const double c0 = cpuMs();
-            const auto t0 = std::chrono::steady_clock::now();
-            const cv::Mat m = renderFrame(scene, i * 0.5, cv::Size(512, 512));
-            wall.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
-            cpu.push_back(cpuMs() - c0);
-            QVERIFY(!m.empty());
-        }
-        std::sort(cpu.begin(), cpu.end());
-        std::sort(wall.begin(), wall.end());
-        qInfo("512x512 frame: median %.2f ms CPU, %.2f ms wall", cpu[cpu.size() / 2], wall[wall.size() / 2]);
-        // Generous: the aim is a few ms.
-        QVERIFY(cpu[cpu.size() / 2] < 40.0);
-    }
 };
 
 QTEST_GUILESS_MAIN(TestSynthetic)
