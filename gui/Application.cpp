@@ -36,6 +36,7 @@ double processAgeSeconds()
     const double start = fields[19].toDouble() / double(sysconf(_SC_CLK_TCK));
     return uptime.readAll().split(' ').value(0).toDouble() - start;
 }
+
 // Benchmark hook (IB_STARTUP_BENCHMARK set; tools/startup-benchmark.sh):
 // reports on stderr when the main window has painted for the first time
 // and, when a cut was named, when its first drawing is on screen, then
@@ -43,7 +44,7 @@ double processAgeSeconds()
 // includes loading the shared libraries.
 class StartupProbe : public QObject {
 public:
-    StartupProbe(MainWindow *window, const QElapsedTimer &sinceMain, bool waitForDrawing)
+    StartupProbe(MainWindow *window, QElapsedTimer sinceMain, bool waitForDrawing)
         : m_window(window), m_sinceMain(sinceMain), m_waitForDrawing(waitForDrawing)
     {
         window->installEventFilter(this);
@@ -81,7 +82,7 @@ private:
                      static_cast<long long>(m_sinceMain.elapsed()), processAgeSeconds());
     }
     MainWindow *m_window;
-    const QElapsedTimer &m_sinceMain;
+    QElapsedTimer m_sinceMain; // a copy runs from the same start
     bool m_waitForDrawing;
     bool m_painted = false;
 };

@@ -19,17 +19,21 @@ void ThreadTuner::beginWindow(int threads)
         ++m_changes;
     m_threads = threads;
     m_settled = 0;
+    clearWindow();
+}
+
+void ThreadTuner::clearWindow()
+{
     m_sampleCount = 0;
     m_sampleSum = 0;
 }
 
-double ThreadTuner::windowMedian() const
+// Sorts the samples in place: the window is cleared after its median.
+double ThreadTuner::windowMedian()
 {
-    double sorted[sizeof(m_samples) / sizeof(m_samples[0])];
-    std::copy(m_samples, m_samples + m_sampleCount, sorted);
-    std::sort(sorted, sorted + m_sampleCount);
+    std::sort(m_samples, m_samples + m_sampleCount);
     const int n = m_sampleCount;
-    return n % 2 ? sorted[n / 2] : 0.5 * (sorted[n / 2 - 1] + sorted[n / 2]);
+    return n % 2 ? m_samples[n / 2] : 0.5 * (m_samples[n / 2 - 1] + m_samples[n / 2]);
 }
 
 int ThreadTuner::onStep(double stepSeconds, double now)
@@ -56,8 +60,7 @@ int ThreadTuner::onStep(double stepSeconds, double now)
             m_homeMedian = median;
             m_probeInterval = m_options.probeIntervalSeconds;
             // Same direction next time: the best may be further along.
-            m_sampleCount = 0;
-            m_sampleSum = 0;
+            clearWindow();
             return m_threads;
         }
         m_nextDirection = -m_nextDirection;
@@ -71,8 +74,7 @@ int ThreadTuner::onStep(double stepSeconds, double now)
     if (m_homeMedian > 0 && std::abs(median - m_homeMedian) > m_options.changeToReprobe * m_homeMedian)
         m_probeInterval = 0;
     m_homeMedian = median;
-    m_sampleCount = 0;
-    m_sampleSum = 0;
+    clearWindow();
     if (now - m_lastProbe < m_probeInterval)
         return m_threads;
     int candidate = m_homeThreads + m_nextDirection;

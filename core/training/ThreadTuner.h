@@ -41,7 +41,8 @@ public:
 
 private:
     void beginWindow(int threads);
-    double windowMedian() const;
+    void clearWindow();
+    double windowMedian();
 
     ThreadTunerOptions m_options;
     int m_threads;

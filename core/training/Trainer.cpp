@@ -392,9 +392,9 @@ Status runTraining(const TrainingRequest &request, TrainingControl &control, con
             info.rngState = batch.rngStateAfter;
 
             const double lossValue = loss.item<double>();
-            const int threads = tuner.onStep(secondsSince(stepStart), elapsed());
-            if (threads != torch::get_num_threads())
-                torch::set_num_threads(threads);
+            const int threadsBefore = tuner.threads();
+            if (tuner.onStep(secondsSince(stepStart), elapsed()) != threadsBefore)
+                torch::set_num_threads(tuner.threads());
             if (!std::isfinite(lossValue))
                 return Status::failure(toStd(TrainerText::tr("Training diverged at iteration %1 (the loss is not a number); "
                                                              "try a lower learning rate").arg(info.iteration)));
