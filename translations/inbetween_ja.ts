@@ -678,26 +678,6 @@ Run &apos;inbetween farm COMMAND --help&apos; for the options of a command.</sou
         <translation>inbetween: farm のコマンド「%1」はありません</translation>
     </message>
     <message>
-        <source>Usage: inbetween COMMAND [OPTIONS]
-
-Commands:
-  train CUT --model FILE [--preset P] [--minutes M | --iterations N] [--resume] [--device D]
-  generate CUT --model FILE --out DIR [--factor 2|4]
-  evaluate SEQ [--minutes M] [--preset P]
-  farm submit|status ...   (train a whole episode through Slurm)
-
-Run &apos;inbetween COMMAND --help&apos; for the options of a command.</source>
-        <translation>使い方: inbetween COMMAND [OPTIONS]
-
-コマンド:
-  train CUT --model FILE [--preset P] [--minutes M | --iterations N] [--resume] [--device D]
-  generate CUT --model FILE --out DIR [--factor 2|4]
-  evaluate SEQ [--minutes M] [--preset P]
-  farm submit|status ...   （Slurm で話数をまるごと学習）
-
-各コマンドのオプションは &apos;inbetween COMMAND --help&apos; で表示されます。</translation>
-    </message>
-    <message>
         <source>Unknown command &apos;%1&apos;.</source>
         <translation>コマンド「%1」はありません。</translation>
     </message>
@@ -728,6 +708,130 @@ Run &apos;inbetween COMMAND --help&apos; for the options of a command.</source>
         <translation>
             <numerusform>。ネットワークの補正は使いません：学習から外した %n 組の三つ組で %1、位置合わせした絵は %2 でした</numerusform>
         </translation>
+    </message>
+    <message>
+        <source>Usage: inbetween COMMAND [OPTIONS]
+
+Commands:
+  train CUT --model FILE [--preset P] [--minutes M | --iterations N] [--resume] [--device D]
+  generate CUT --model FILE --out DIR [--factor 2|4]
+  export RESULT --out DEST [--format png|tif|apng|mp4] [--frames A-B] [--xdts FILE]
+  evaluate SEQ [--minutes M] [--preset P]
+  farm submit|status ...   (train a whole episode through Slurm)
+
+Run &apos;inbetween COMMAND --help&apos; for the options of a command.</source>
+        <translation>使い方: inbetween COMMAND [OPTIONS]
+
+コマンド:
+  train CUT --model FILE [--preset P] [--minutes M | --iterations N] [--resume] [--device D]
+  generate CUT --model FILE --out DIR [--factor 2|4]
+  export RESULT --out DEST [--format png|tif|apng|mp4] [--frames A-B] [--xdts FILE]
+  evaluate SEQ [--minutes M] [--preset P]
+  farm submit|status ...   （Slurm で話数をまるごと学習）
+
+各コマンドのオプションは &apos;inbetween COMMAND --help&apos; で表示されます。</translation>
+    </message>
+    <message>
+        <source>Folder written by &apos;inbetween generate&apos; (with frames.json).</source>
+        <translation>「inbetween generate」で書き出したフォルダー（frames.json があるもの）。</translation>
+    </message>
+    <message>
+        <source>Folder for an image sequence; the file for apng or mp4.</source>
+        <translation>連番画像なら書き出すフォルダー、apng と mp4 なら書き出すファイル。</translation>
+    </message>
+    <message>
+        <source>png, tif (16 bit), apng or mp4; default png.</source>
+        <translation>png、tif（16 ビット）、apng、mp4 のいずれか。既定は png。</translation>
+    </message>
+    <message>
+        <source>Image sequence file names: PREFIX_0001.png ... (default frame).</source>
+        <translation>連番画像のファイル名: PREFIX_0001.png …（既定は frame）。</translation>
+    </message>
+    <message>
+        <source>consecutive (0001, 0002, ...) or position (each frame&apos;s place in the result); default consecutive.</source>
+        <translation>consecutive（0001、0002、… の通し番号）か position（結果の中でのフレームの位置）。既定は consecutive。</translation>
+    </message>
+    <message>
+        <source>Only frames A to B of the result, counted from 1 (e.g. 5-20).</source>
+        <translation>結果のフレーム A から B だけ（1 から数えます。例: 5-20）。</translation>
+    </message>
+    <message>
+        <source>Leave the cut&apos;s own drawings out.</source>
+        <translation>カットの元の絵は書き出しません。</translation>
+    </message>
+    <message>
+        <source>Frame rate of the timesheet and previews (default 24).</source>
+        <translation>タイムシートとプレビューのフレームレート（既定は 24）。</translation>
+    </message>
+    <message>
+        <source>apng and mp4: scale of the preview, above 0 up to 1 (default 1).</source>
+        <translation>apng と mp4: プレビューの縮尺。0 より大きく 1 以下（既定は 1）。</translation>
+    </message>
+    <message>
+        <source>Where to write the result&apos;s XDTS timesheet (default: next to the export).</source>
+        <translation>結果の XDTS タイムシートの書き出し先（既定は書き出したものの隣）。</translation>
+    </message>
+    <message>
+        <source>Do not write a timesheet.</source>
+        <translation>タイムシートを書き出しません。</translation>
+    </message>
+    <message>
+        <source>Threads for encoding images (default: physical cores).</source>
+        <translation>画像の変換に使うスレッド数（既定は物理コア数）。</translation>
+    </message>
+    <message>
+        <source>Export a generated result as images, a preview and a timesheet.</source>
+        <translation>生成した結果を画像、プレビュー、タイムシートとして書き出します。</translation>
+    </message>
+    <message>
+        <source>export needs exactly one RESULT folder</source>
+        <translation>export には RESULT フォルダーを 1 つだけ指定してください</translation>
+    </message>
+    <message>
+        <source>export needs --out DEST</source>
+        <translation>export には --out DEST が必要です</translation>
+    </message>
+    <message>
+        <source>--xdts and --no-xdts exclude each other</source>
+        <translation>--xdts と --no-xdts は同時に指定できません</translation>
+    </message>
+    <message>
+        <source>--format must be png, tif, apng or mp4</source>
+        <translation>--format は png、tif、apng、mp4 のいずれかにしてください</translation>
+    </message>
+    <message>
+        <source>--numbering must be consecutive or position</source>
+        <translation>--numbering は consecutive か position にしてください</translation>
+    </message>
+    <message>
+        <source>--frames needs a range A-B of frames counted from 1, such as 5-20</source>
+        <translation>--frames には 1 から数えたフレームの範囲 A-B を指定してください（例: 5-20）</translation>
+    </message>
+    <message>
+        <source>--fps needs a frame rate from 1 to 240</source>
+        <translation>--fps には 1 から 240 のフレームレートを指定してください</translation>
+    </message>
+    <message>
+        <source>--scale needs a number above 0 and at most 1</source>
+        <translation>--scale には 0 より大きく 1 以下の数を指定してください</translation>
+    </message>
+    <message>
+        <source>export</source>
+        <translation>書き出し</translation>
+    </message>
+    <message>
+        <source>Export cancelled before the timesheet was written; the images are complete</source>
+        <translation>タイムシートを書き出す前に書き出しを取り消しました。画像はすべて書き出し済みです</translation>
+    </message>
+    <message numerus="yes">
+        <source>Exported %n frame(s) to %1</source>
+        <translation>
+            <numerusform>%1 に %n フレームを書き出しました</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Timesheet: %1</source>
+        <translation>タイムシート: %1</translation>
     </message>
 </context>
 <context>
@@ -1118,6 +1222,66 @@ Run &apos;inbetween COMMAND --help&apos; for the options of a command.</source>
     <message>
         <source>Generation failed between %1 and %2: %3</source>
         <translation>%1 と %2 の間の生成に失敗しました: %3</translation>
+    </message>
+    <message>
+        <source>%1 holds no complete generated sequence (frames.json is missing); run &apos;inbetween generate&apos; into it first</source>
+        <translation>%1 には生成し終えた結果がありません（frames.json がありません）。先にそこへ「inbetween generate」を実行してください</translation>
+    </message>
+    <message>
+        <source>Cannot read %1: %2</source>
+        <translation>%1 を読み込めません: %2</translation>
+    </message>
+    <message>
+        <source>%1 is too large to be a list of frames</source>
+        <translation>%1 はフレーム一覧としては大きすぎます</translation>
+    </message>
+    <message>
+        <source>%1 is damaged: %2</source>
+        <translation>%1 が壊れています: %2</translation>
+    </message>
+    <message>
+        <source>%1 at byte %2</source>
+        <translation>%2 バイト目で %1</translation>
+    </message>
+    <message>
+        <source>it is not a JSON object</source>
+        <translation>JSON オブジェクトではありません</translation>
+    </message>
+    <message>
+        <source>&quot;factor&quot; must be 2 or 4</source>
+        <translation>「factor」は 2 か 4 でなければなりません</translation>
+    </message>
+    <message>
+        <source>&quot;drawings&quot; must be a whole number from 2 to %1</source>
+        <translation>「drawings」は 2 から %1 までの整数でなければなりません</translation>
+    </message>
+    <message>
+        <source>&quot;width&quot; and &quot;height&quot; must be whole numbers from 1 to %1</source>
+        <translation>「width」と「height」は 1 から %1 までの整数でなければなりません</translation>
+    </message>
+    <message>
+        <source>&quot;frames&quot; must be a list</source>
+        <translation>「frames」はリストでなければなりません</translation>
+    </message>
+    <message>
+        <source>it lists %1 frames; %2 drawings at ×%3 make %4</source>
+        <translation>%1 フレームが書かれていますが、%2 枚の絵を ×%3 にすると %4 フレームです</translation>
+    </message>
+    <message>
+        <source>frame %1 has no plain file name</source>
+        <translation>フレーム %1 のファイル名が単純な名前になっていません</translation>
+    </message>
+    <message>
+        <source>frame %1 follows no drawing of the cut</source>
+        <translation>フレーム %1 はカットのどの絵にも続いていません</translation>
+    </message>
+    <message>
+        <source>frame %1 is not the frame ×%2 puts there</source>
+        <translation>フレーム %1 は、×%2 でその位置に来るフレームではありません</translation>
+    </message>
+    <message>
+        <source>%1 lists %2, which is missing</source>
+        <translation>%1 に書かれている %2 がありません</translation>
     </message>
 </context>
 <context>

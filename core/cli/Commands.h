@@ -8,6 +8,7 @@ namespace ib::cli {
 
 int runTrain(const QStringList &arguments);
 int runGenerate(const QStringList &arguments);
+int runExport(const QStringList &arguments);
 int runEvaluate(const QStringList &arguments);
 int runFarm(const QStringList &arguments);
 

@@ -24,6 +24,7 @@ void printUsage()
         "Commands:\n"
         "  train CUT --model FILE [--preset P] [--minutes M | --iterations N] [--resume] [--device D]\n"
         "  generate CUT --model FILE --out DIR [--factor 2|4]\n"
+        "  export RESULT --out DEST [--format png|tif|apng|mp4] [--frames A-B] [--xdts FILE]\n"
         "  evaluate SEQ [--minutes M] [--preset P]\n"
         "  farm submit|status ...   (train a whole episode through Slurm)\n"
         "\n"
@@ -65,6 +66,8 @@ int main(int argc, char **argv)
         return ib::cli::runTrain(args);
     if (command == QLatin1String("generate"))
         return ib::cli::runGenerate(args);
+    if (command == QLatin1String("export"))
+        return ib::cli::runExport(args);
     if (command == QLatin1String("evaluate"))
         return ib::cli::runEvaluate(args);
     if (command == QLatin1String("farm"))

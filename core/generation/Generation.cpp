@@ -1,9 +1,11 @@
 #include "generation/Generation.h"
 #include "io/AtomicFile.h"
 #include "io/ImageIo.h"
+#include "io/JsonText.h"
 #include "util/Text.h"
 
 #include <QCoreApplication>
+#include <QFile>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -79,7 +81,7 @@ Status generateSequence(const Cut &cut, Interpolator &interpolator, const Genera
     GenerationProgress progress{0, int(plan.size())};
     QJsonArray frames;
     int index = 0;
-    auto emitFrame = [&](const cv::Mat &image, const PlannedFrame &f) -> Status {
+    auto emitFrame = [&](const cv::Mat &image, const PlannedFrame &f, bool hold) -> Status {
         const std::string file = frameFileName(index, request.extension);
         Status s = saveDrawing(request.outputFolder / file, image);
         if (!s.ok())
@@ -89,6 +91,8 @@ Status generateSequence(const Cut &cut, Interpolator &interpolator, const Genera
         entry[QStringLiteral("source")] = f.source;
         entry[QStringLiteral("sourceFile")] = QString::fromStdString(cut.files[size_t(f.source)].filename().string());
         entry[QStringLiteral("fraction")] = f.fraction;
+        if (hold)
+            entry[QStringLiteral("hold")] = true;
         frames.append(entry);
         if (callbacks.onFrame)
             callbacks.onFrame(index, image);
@@ -102,12 +106,13 @@ Status generateSequence(const Cut &cut, Interpolator &interpolator, const Genera
     for (int i = 0; i < cut.count(); ++i) {
         if (cancel && cancel->cancelled())
             return Status::cancelled(toStd(GenerationText::tr("Generation cancelled after %1 of %2 frames").arg(index).arg(plan.size())));
-        Status s = emitFrame(cut.drawings[size_t(i)], plan[size_t(index)]);
+        Status s = emitFrame(cut.drawings[size_t(i)], plan[size_t(index)], false);
         if (!s.ok())
             return s;
         if (i + 1 == cut.count())
             break;
         std::vector<cv::Mat> between;
+        const bool hold = isHold(cut.drawings[size_t(i)], cut.drawings[size_t(i + 1)]);
         try {
             between = inbetweensForPair(interpolator, cut.drawings[size_t(i)], cut.drawings[size_t(i + 1)], request.factor);
         } catch (const std::bad_alloc &) {
@@ -119,7 +124,7 @@ Status generateSequence(const Cut &cut, Interpolator &interpolator, const Genera
                                                   QString::fromLocal8Bit(e.what()))));
         }
         for (const cv::Mat &m : between) {
-            Status st = emitFrame(m, plan[size_t(index)]);
+            Status st = emitFrame(m, plan[size_t(index)], hold);
             if (!st.ok())
                 return st;
         }
@@ -132,6 +137,85 @@ Status generateSequence(const Cut &cut, Interpolator &interpolator, const Genera
     root[QStringLiteral("height")] = cut.size().height;
     root[QStringLiteral("frames")] = frames;
     return writeFileAtomic(request.outputFolder / "frames.json", QJsonDocument(root).toJson().toStdString());
+}
+
+Result<GeneratedSequence> readGeneratedSequence(const std::filesystem::path &folder)
+{
+    const std::filesystem::path jsonPath = folder / "frames.json";
+    std::error_code ec;
+    if (!std::filesystem::exists(jsonPath, ec))
+        return Status::badInput(toStd(GenerationText::tr("%1 holds no complete generated sequence (frames.json is missing); "
+                                                         "run 'inbetween generate' into it first")
+                                          .arg(displayPath(folder))));
+    QFile file(QString::fromStdString(jsonPath.string()));
+    if (!file.open(QIODevice::ReadOnly))
+        return Status::badInput(toStd(GenerationText::tr("Cannot read %1: %2").arg(displayPath(jsonPath), file.errorString())));
+    // frames.json lists one entry per frame; 100 MB is far beyond any cut.
+    if (file.size() > 100 * 1024 * 1024)
+        return Status::badInput(toStd(GenerationText::tr("%1 is too large to be a list of frames").arg(displayPath(jsonPath))));
+    QJsonParseError parseError{};
+    const QJsonDocument doc = parseUserJson(file.readAll(), &parseError);
+    auto damaged = [&](const QString &why) {
+        return Status::badInput(toStd(GenerationText::tr("%1 is damaged: %2").arg(displayPath(jsonPath), why)));
+    };
+    if (parseError.error != QJsonParseError::NoError)
+        return damaged(GenerationText::tr("%1 at byte %2").arg(parseError.errorString()).arg(parseError.offset));
+    if (!doc.isObject())
+        return damaged(GenerationText::tr("it is not a JSON object"));
+    const QJsonObject root = doc.object();
+    auto wholeNumber = [](const QJsonValue &v, int low, int high, int *out) {
+        if (!v.isDouble())
+            return false;
+        const double d = v.toDouble();
+        if (!(d >= low && d <= high) || d != double(int(d)))
+            return false;
+        *out = int(d);
+        return true;
+    };
+    GeneratedSequence sequence;
+    sequence.folder = folder;
+    constexpr int kMaxDrawings = 100000;
+    constexpr int kMaxSide = 1 << 16;
+    if (!wholeNumber(root.value(QStringLiteral("factor")), 2, 4, &sequence.factor) || sequence.factor == 3)
+        return damaged(GenerationText::tr("\"factor\" must be 2 or 4"));
+    if (!wholeNumber(root.value(QStringLiteral("drawings")), 2, kMaxDrawings, &sequence.drawingCount))
+        return damaged(GenerationText::tr("\"drawings\" must be a whole number from 2 to %1").arg(kMaxDrawings));
+    if (!wholeNumber(root.value(QStringLiteral("width")), 1, kMaxSide, &sequence.width)
+        || !wholeNumber(root.value(QStringLiteral("height")), 1, kMaxSide, &sequence.height))
+        return damaged(GenerationText::tr("\"width\" and \"height\" must be whole numbers from 1 to %1").arg(kMaxSide));
+    const QJsonValue framesValue = root.value(QStringLiteral("frames"));
+    if (!framesValue.isArray())
+        return damaged(GenerationText::tr("\"frames\" must be a list"));
+    const QJsonArray frames = framesValue.toArray();
+    const std::vector<PlannedFrame> plan = planFrames(sequence.drawingCount, sequence.factor);
+    if (size_t(frames.size()) != plan.size())
+        return damaged(GenerationText::tr("it lists %1 frames; %2 drawings at ×%3 make %4")
+                           .arg(frames.size()).arg(sequence.drawingCount).arg(sequence.factor).arg(plan.size()));
+    for (qsizetype i = 0; i < frames.size(); ++i) {
+        const QJsonObject entry = frames.at(i).toObject();
+        const QString name = entry.value(QStringLiteral("file")).toString();
+        // A plain file name in the folder, never a path out of it.
+        if (name.isEmpty() || name.contains(QLatin1Char('/')) || name.contains(QLatin1Char('\\'))
+            || name == QLatin1String(".") || name == QLatin1String(".."))
+            return damaged(GenerationText::tr("frame %1 has no plain file name").arg(i + 1));
+        GeneratedFrame frame;
+        frame.file = folder / name.toStdString();
+        if (!wholeNumber(entry.value(QStringLiteral("source")), 0, sequence.drawingCount - 1, &frame.planned.source))
+            return damaged(GenerationText::tr("frame %1 follows no drawing of the cut").arg(i + 1));
+        const QJsonValue fraction = entry.value(QStringLiteral("fraction"));
+        frame.planned.fraction = fraction.toDouble(-1);
+        // generateSequence() writes the frames in the order of planFrames().
+        const PlannedFrame &where = plan[size_t(i)];
+        if (!fraction.isDouble() || frame.planned.source != where.source || frame.planned.fraction != where.fraction)
+            return damaged(GenerationText::tr("frame %1 is not the frame ×%2 puts there").arg(i + 1).arg(sequence.factor));
+        frame.sourceFile = entry.value(QStringLiteral("sourceFile")).toString().toStdString();
+        frame.hold = frame.planned.generated() && entry.value(QStringLiteral("hold")).toBool(false);
+        if (!std::filesystem::is_regular_file(frame.file, ec))
+            return Status::badInput(toStd(GenerationText::tr("%1 lists %2, which is missing")
+                                              .arg(displayPath(jsonPath), displayPath(frame.file.filename()))));
+        sequence.frames.push_back(std::move(frame));
+    }
+    return sequence;
 }
 
 } // namespace ib

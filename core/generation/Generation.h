@@ -58,4 +58,28 @@ struct GenerationRequest {
 Status generateSequence(const Cut &cut, Interpolator &interpolator, const GenerationRequest &request,
                         const CancelToken *cancel, const GenerationCallbacks &callbacks);
 
+// One frame listed in a generated folder's frames.json.
+struct GeneratedFrame {
+    std::filesystem::path file;  // in the folder
+    PlannedFrame planned;
+    std::string sourceFile;      // file name of the drawing it follows
+    bool hold = false;           // a copy of that drawing: the pair is a hold
+};
+
+// What generateSequence() wrote, read back from <folder>/frames.json.
+struct GeneratedSequence {
+    std::filesystem::path folder;
+    int factor = 4;
+    int drawingCount = 0;
+    int width = 0;
+    int height = 0;
+    std::vector<GeneratedFrame> frames;  // playback order
+};
+
+// Reads and checks frames.json: a missing file means the sequence is not
+// complete; a damaged or hostile one (wrong types, file names leaving the
+// folder, sources out of range, listed frames missing) is refused with a
+// message naming the file and the problem.
+Result<GeneratedSequence> readGeneratedSequence(const std::filesystem::path &folder);
+
 } // namespace ib

@@ -1,5 +1,7 @@
-// The `inbetween` command end to end: exit codes, train → generate files.
+// The `inbetween` command end to end: exit codes, train → generate → export files.
 #include "TestSupport.h"
+#include "io/ImageIo.h"
+#include "timing/Xdts.h"
 
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -82,6 +84,131 @@ private Q_SLOTS:
                           QStringLiteral("--factor"), QStringLiteral("2")});
         QVERIFY2(r.exitCode == 0, qPrintable(r.err));
         QCOMPARE(QDir(out2).entryList({QStringLiteral("*.png")}).size(), 7); // 2(n−1)+1
+    }
+
+    void exportWritesSequencePreviewAndTimesheet()
+    {
+        QTemporaryDir dir;
+        const QString cut = dir.filePath(QStringLiteral("cut"));
+        // Drawings 2 and 3 are the same: a hold, where nothing is generated.
+        std::vector<cv::Mat> drawings = test::movingDisc({40, 36}, 3, 4, 4);
+        drawings.insert(drawings.begin() + 2, drawings[1].clone());
+        test::writeCut(cut.toStdString(), drawings);
+        const QString model = dir.filePath(QStringLiteral("model.ibm"));
+        auto r = test::runCli({QStringLiteral("train"), cut, QStringLiteral("--model"), model, QStringLiteral("--iterations"), QStringLiteral("2")});
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+        const QString result = dir.filePath(QStringLiteral("結果 1"));
+        r = test::runCli({QStringLiteral("generate"), cut, QStringLiteral("--model"), model, QStringLiteral("--out"), result});
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+
+        // A PNG sequence with its timesheet next to it.
+        const QString seq = dir.filePath(QStringLiteral("export/seq"));
+        r = test::runCli({QStringLiteral("export"), result, QStringLiteral("--out"), seq, QStringLiteral("--prefix"), QStringLiteral("c012")});
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+        QStringList names = QDir(seq).entryList({QStringLiteral("*.png")}, QDir::Files, QDir::Name);
+        QCOMPARE(names.size(), 13); // 4 drawings at ×4
+        QCOMPARE(names.front(), QStringLiteral("c012_0001.png"));
+        QCOMPARE(names.back(), QStringLiteral("c012_0013.png"));
+        for (int i = 0; i < 13; ++i) {
+            auto exported = loadDrawing(QDir(seq).filePath(names[i]).toStdString());
+            auto generated = loadDrawing(QDir(result).filePath(QStringLiteral("%1.png").arg(i + 1, 4, 10, QLatin1Char('0'))).toStdString());
+            QVERIFY(exported.ok() && generated.ok());
+            QCOMPARE(cv::norm(*exported, *generated, cv::NORM_INF), 0.0);
+        }
+        auto sheet = readXdts(QDir(seq).filePath(QStringLiteral("c012.xdts")).toStdString());
+        QVERIFY2(sheet.ok(), sheet.ok() ? "" : sheet.status().message.c_str());
+        QCOMPARE(sheet->duration, 13);
+        QCOMPARE(sheet->columns.size(), size_t(1));
+        // 1 1a 1b 1c 2, then the hold: 2 on all four frames up to drawing 3
+        // (its copy), then 3 3a 3b 3c 4.
+        const std::vector<std::string> expected = {"1", "1a", "1b", "1c", "2", "2", "2", "2", "3", "3a", "3b", "3c", "4"};
+        for (int f = 0; f < 13; ++f)
+            QCOMPARE(sheet->columns[0].at(f).drawing, expected[size_t(f)]);
+
+        // An animated PNG of the inbetweens alone, timesheet beside it.
+        const QString apng = dir.filePath(QStringLiteral("export/preview.png"));
+        r = test::runCli({QStringLiteral("export"), result, QStringLiteral("--out"), apng, QStringLiteral("--format"), QStringLiteral("apng"),
+                          QStringLiteral("--inbetweens-only"), QStringLiteral("--scale"), QStringLiteral("0.5")});
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+        QVERIFY2(r.err.contains(QStringLiteral("Exported 9 frame")), qPrintable(r.err)); // 13 less the 4 drawings
+        QVERIFY(QFileInfo(apng).size() > 0);
+        QVERIFY(QFileInfo::exists(dir.filePath(QStringLiteral("export/preview.xdts"))));
+
+        // A range, numbered by position in the result, without a timesheet.
+        const QString part = dir.filePath(QStringLiteral("export/part"));
+        r = test::runCli({QStringLiteral("export"), result, QStringLiteral("--out"), part, QStringLiteral("--frames"), QStringLiteral("2-5"),
+                          QStringLiteral("--numbering"), QStringLiteral("position"), QStringLiteral("--no-xdts")});
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+        QCOMPARE(QDir(part).entryList(QDir::Files, QDir::Name),
+                 (QStringList{QStringLiteral("frame_0002.png"), QStringLiteral("frame_0003.png"), QStringLiteral("frame_0004.png"),
+                              QStringLiteral("frame_0005.png")}));
+
+        // Usage errors: exit code 2, nothing written.
+        const QString unused = dir.filePath(QStringLiteral("unused"));
+        for (const QStringList &bad : {QStringList{QStringLiteral("--format"), QStringLiteral("gif")},
+                                       QStringList{QStringLiteral("--frames"), QStringLiteral("5-2")},
+                                       QStringList{QStringLiteral("--frames"), QStringLiteral("10-20")},
+                                       QStringList{QStringLiteral("--fps"), QStringLiteral("0")},
+                                       QStringList{QStringLiteral("--xdts"), QStringLiteral("a.xdts"), QStringLiteral("--no-xdts")}}) {
+            r = test::runCli(QStringList{QStringLiteral("export"), result, QStringLiteral("--out"), unused} + bad);
+            QVERIFY2(r.exitCode == 2, qPrintable(bad.join(QLatin1Char(' ')) + QStringLiteral(": ") + r.err));
+            QVERIFY(!QFileInfo::exists(unused));
+        }
+    }
+
+    void exportRefusesIncompleteOrDamagedResults()
+    {
+        QTemporaryDir dir;
+        const QString folder = dir.filePath(QStringLiteral("result"));
+        QVERIFY(QDir().mkpath(folder));
+        const QString out = dir.filePath(QStringLiteral("out"));
+        // No frames.json: generation did not finish there.
+        auto r = test::runCli({QStringLiteral("export"), folder, QStringLiteral("--out"), out});
+        QCOMPARE(r.exitCode, 3);
+        QVERIFY2(r.err.contains(QStringLiteral("frames.json")) && r.err.contains(QStringLiteral("result")), qPrintable(r.err));
+
+        test::writeCut(folder.toStdString(), test::movingDisc({16, 16}, 2, 2));
+        const QDir d(folder);
+        const QStringList files = d.entryList({QStringLiteral("*.png")}, QDir::Files, QDir::Name);
+        QCOMPARE(files.size(), 2);
+        auto frames = [&](const QString &first, const QString &middle) {
+            return QStringLiteral("{\"factor\":2,\"drawings\":2,\"width\":16,\"height\":16,\"frames\":["
+                                  "{\"file\":\"%1\",\"source\":0,\"fraction\":0},"
+                                  "{\"file\":\"%2\",\"source\":0,\"fraction\":0.5},"
+                                  "{\"file\":\"%3\",\"source\":1,\"fraction\":0}]}")
+                .arg(first, middle, files[1]);
+        };
+        struct Case {
+            QString json;
+            QString says;
+        };
+        const std::vector<Case> cases = {
+            {QStringLiteral("{\"factor\":2,"), QStringLiteral("damaged")},
+            {QStringLiteral("[1,2]"), QStringLiteral("JSON object")},
+            {frames(files[0], files[0]).replace(QStringLiteral("\"factor\":2"), QStringLiteral("\"factor\":3")), QStringLiteral("factor")},
+            {frames(files[0], QStringLiteral("../../escape.png")), QStringLiteral("frame 2")},
+            {frames(files[0], QStringLiteral("missing.png")), QStringLiteral("missing.png")},
+            {frames(files[0], files[0]).replace(QStringLiteral("\"fraction\":0.5"), QStringLiteral("\"fraction\":0.25")), QStringLiteral("frame 2")},
+            {frames(files[0], files[0]).replace(QStringLiteral("\"drawings\":2"), QStringLiteral("\"drawings\":1e300")), QStringLiteral("drawings")},
+        };
+        for (const Case &c : cases) {
+            QFile json(d.filePath(QStringLiteral("frames.json")));
+            QVERIFY(json.open(QIODevice::WriteOnly | QIODevice::Truncate));
+            json.write(c.json.toUtf8());
+            json.close();
+            r = test::runCli({QStringLiteral("export"), folder, QStringLiteral("--out"), out});
+            QVERIFY2(r.exitCode == 3, qPrintable(c.json + QStringLiteral(": ") + r.err));
+            QVERIFY2(r.err.contains(QStringLiteral("frames.json")) && r.err.contains(c.says), qPrintable(c.json + QStringLiteral(": ") + r.err));
+            QVERIFY(!QFileInfo::exists(out));
+        }
+        // The well-formed list exports.
+        QFile json(d.filePath(QStringLiteral("frames.json")));
+        QVERIFY(json.open(QIODevice::WriteOnly | QIODevice::Truncate));
+        json.write(frames(files[0], files[0]).toUtf8());
+        json.close();
+        r = test::runCli({QStringLiteral("export"), folder, QStringLiteral("--out"), out});
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+        QCOMPARE(QDir(out).entryList({QStringLiteral("*.png")}, QDir::Files).size(), 3);
     }
 
     void damagedModelIsBadInput()

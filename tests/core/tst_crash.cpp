@@ -1,13 +1,14 @@
 // Nothing lost when the process dies: the `inbetween` command killed with
 // SIGKILL at random moments resumes from its last complete checkpoint, and
-// SIGINT stops training and generation within seconds, keeping what was
-// finished and leaving no temporary files.
+// SIGINT stops training, generation and export within seconds, keeping what
+// was finished and leaving no temporary files.
 #include "TestSupport.h"
 #include "io/ImageIo.h"
 #include "training/Checkpoint.h"
 
 #include <QDir>
 #include <QDirIterator>
+#include <QCryptographicHash>
 #include <QElapsedTimer>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -199,6 +200,69 @@ private Q_SLOTS:
             QCOMPARE(image->cols, 320);
             QCOMPARE(image->rows, 240);
         }
+    }
+    void interruptStopsExportAndKeepsTheEarlierExport()
+    {
+        QTemporaryDir dir;
+        // Two results of 2·20−1 frames at ×2, each frame a large drawing, so
+        // that a 16-bit TIFF export takes seconds. The second differs from
+        // the first, so an export that was not stopped would change files.
+        constexpr int kDrawings = 20;
+        auto writeResult = [&](const QString &folder, double radius) {
+            const auto drawings = test::movingDisc({1600, 1200}, kDrawings, 20, radius);
+            test::writeCut(folder.toStdString(), drawings);
+            QString frames;
+            for (int i = 0; i < 2 * kDrawings - 1; ++i)
+                frames += QStringLiteral("%1{\"file\":\"%2.png\",\"source\":%3,\"fraction\":%4}")
+                              .arg(i ? QStringLiteral(",") : QString())
+                              .arg(i / 2 + 1 + (i % 2), 4, 10, QLatin1Char('0'))
+                              .arg(i / 2)
+                              .arg(i % 2 ? 0.5 : 0.0);
+            QFile json(QDir(folder).filePath(QStringLiteral("frames.json")));
+            QVERIFY(json.open(QIODevice::WriteOnly));
+            json.write(QStringLiteral("{\"factor\":2,\"drawings\":%1,\"width\":1600,\"height\":1200,\"frames\":[%2]}")
+                           .arg(kDrawings).arg(frames).toUtf8());
+        };
+        const QString first = dir.filePath(QStringLiteral("first"));
+        const QString second = dir.filePath(QStringLiteral("second"));
+        writeResult(first, 30);
+        writeResult(second, 60);
+        const QString out = dir.filePath(QStringLiteral("書き出し"));
+        auto r = test::runCli({QStringLiteral("export"), first, QStringLiteral("--out"), out, QStringLiteral("--format"), QStringLiteral("tif")});
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+        auto contents = [&] {
+            QMap<QString, QByteArray> hashes;
+            for (const QString &name : QDir(out).entryList(QDir::Files, QDir::Name)) {
+                QFile f(QDir(out).filePath(name));
+                if (f.open(QIODevice::ReadOnly))
+                    hashes[name] = QCryptographicHash::hash(f.readAll(), QCryptographicHash::Sha1);
+            }
+            return hashes;
+        };
+        const auto before = contents();
+        QCOMPARE(before.size(), 2 * kDrawings - 1 + 1); // the frames and frame.xdts
+
+        QProcess p;
+        test::startCli(p, {QStringLiteral("export"), second, QStringLiteral("--out"), out, QStringLiteral("--format"), QStringLiteral("tif"),
+                           QStringLiteral("--progress"), QStringLiteral("json")});
+        QVERIFY(p.waitForStarted());
+        QByteArray lines;
+        QVERIFY2(waitForEvent(p, lines, QStringLiteral("progress"), 60000), lines.constData());
+        if (p.state() == QProcess::NotRunning)
+            QSKIP("the export finished before it could be interrupted");
+        QElapsedTimer timer;
+        timer.start();
+        ::kill(pid_t(p.processId()), SIGINT);
+        QVERIFY(p.waitForFinished(10000));
+        QVERIFY2(timer.elapsed() < 2500, qPrintable(QStringLiteral("stopped after %1 ms").arg(timer.elapsed())));
+        QCOMPARE(p.exitStatus(), QProcess::NormalExit);
+        QCOMPARE(p.exitCode(), 130);
+        const QString err = QString::fromLocal8Bit(p.readAllStandardError());
+        QVERIFY2(err.contains(QStringLiteral("cancelled")), qPrintable(err));
+        // The earlier export is there byte for byte, timesheet included, and
+        // no temporary file is left.
+        QVERIFY(partFiles(out).isEmpty());
+        QCOMPARE(contents(), before);
     }
 };
 

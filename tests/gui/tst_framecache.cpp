@@ -1,7 +1,9 @@
 // The frame cache: the LRU stays within its memory bound, composites are
 // dropped with the drawings they were made from, the worker decodes ahead;
-// and a benchmark of what the animator feels with 1754×1240 scans: the
-// window opening, and stepping through cached frames (median < 16 ms).
+// and stepping through 1754×1240 scans frame by frame, cached and not, with
+// the times it took printed in the log. (Their goals are judged by
+// tools/startup-benchmark.sh, not here: a time limit in a unit test fails
+// on a slow or instrumented build and proves nothing about speed.)
 
 #include "FrameCache.h"
 #include "MainWindow.h"
@@ -143,9 +145,9 @@ private Q_SLOTS:
         QTRY_COMPARE(ready.count(), 5);
     }
 
-    // Benchmark (reported by the test log): the window opening and
-    // stepping through cached 1754×1240 frames, onion skin on and off.
-    void benchmarkLargeFrames()
+    // Stepping through 1754×1240 frames, onion skin on and off: every key
+    // press shows the next frame. The times are printed for the log.
+    void largeFramesStepInOrder()
     {
         QElapsedTimer open;
         open.start();
@@ -161,7 +163,6 @@ private Q_SLOTS:
         QApplication::processEvents();
         const qint64 openMs = open.elapsed();
         qInfo("window open: %lld ms", openMs);
-        QVERIFY2(openMs < 2000, qPrintable(QStringLiteral("the window took %1 ms to open").arg(openMs)));
 
         QTemporaryDir dir;
         const cv::Size size(1754, 1240);
@@ -190,12 +191,12 @@ private Q_SLOTS:
                     QTest::keyClick(&w, Qt::Key_Right);
                     w.viewer()->repaint(); // include the paint
                     (round == 0 ? uncached : cached).push_back(t.nsecsElapsed() / 1e6);
+                    QCOMPARE(w.currentFrame(), i + 1);
                 }
                 w.setCurrentFrame(0);
             }
             qInfo("step with onion skin %s: median %.2f ms over %zu steps, second pass (first pass %.2f ms)", onion ? "on" : "off",
                   median(cached), cached.size(), median(uncached));
-            QVERIFY2(median(cached) < 16.0, qPrintable(QStringLiteral("median step %1 ms").arg(median(cached))));
         }
         // For comparison: no cache at all (every step decodes and scales).
         w.setCacheBudget(0);
