@@ -11,6 +11,7 @@ add_library(core STATIC
     net/InbetweenNet.h net/InbetweenNet.cpp
     net/TensorImage.h net/TensorImage.cpp
     net/Device.h net/Device.cpp
+    net/CpuMemory.h net/CpuMemory.cpp
     training/TrainingSettings.h training/TrainingSettings.cpp
     training/Loss.h training/Loss.cpp
     training/Augmentation.h training/Augmentation.cpp

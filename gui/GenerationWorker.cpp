@@ -1,10 +1,12 @@
 #include "GenerationWorker.h"
+
 #include "ImageConvert.h"
 
 #include "generation/Generation.h"
 #include "io/Cut.h"
 #include "io/ImageIo.h"
 #include "generation/NetworkInterpolator.h"
+#include "net/CpuMemory.h"
 #include "net/Device.h"
 #include "training/Checkpoint.h"
 #include "util/CancelToken.h"
@@ -47,6 +49,7 @@ bool GenerationWorker::start(const GenerationJob &job)
         outcome.outputFolder = job.outputFolder;
         int done = 0;
         try {
+            const CpuMemoryJobScope memoryScope; // declared before the network it outlives
             auto device = resolveDevice(job.device.toStdString());
             if (!device.ok())
                 throw std::runtime_error(device.status().message);

@@ -78,10 +78,10 @@ if [ "$mode" = --check ]; then
     tsan_dir=${TSAN_BUILD_DIR:-$here/build-tsan}
     CC=clang CXX=clang++ cmake -S "$here" -B "$tsan_dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
         -DIB_BUILD_GUI=OFF -DIB_SANITIZE_THREAD=ON
-    cmake --build "$tsan_dir" -j "$jobs" --target test_core_training test_core_generation test_core_soak
+    cmake --build "$tsan_dir" -j "$jobs" --target test_core_training test_core_generation test_core_soak test_core_cpumemory
     cd "$tsan_dir"
     export TSAN_OPTIONS=${TSAN_OPTIONS:-halt_on_error=1:report_signal_unsafe=0:suppressions=$here/tests/tsan.supp}
-    exec ctest -j "$jobs" -R "^core\.(training|generation|soak)$" --output-on-failure --timeout 900
+    exec ctest -j "$jobs" -R "^core\.(training|generation|soak|cpumemory)$" --output-on-failure --timeout 900
 fi
 
 cmake -S "$here" -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo

@@ -1,5 +1,6 @@
 #include "evaluation/Evaluation.h"
 #include "generation/Generation.h"
+#include "net/CpuMemory.h"
 #include "util/Text.h"
 
 #include <QByteArray>
@@ -90,6 +91,7 @@ Result<std::vector<MethodEvaluation>> evaluateMethods(const std::vector<cv::Mat>
                                                       const CancelToken *cancel,
                                                       const std::function<void(const EvaluationProgress &)> &onProgress)
 {
+    const CpuMemoryJobScope memoryScope;
     if (split.targets.empty())
         return Status::badInput(toStd(EvaluationText::tr("%n frame(s) leave no frame to hold out at factor %1; "
                                                          "the sequence needs at least %2 frames", "", int(frames.size()))

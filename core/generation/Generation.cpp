@@ -2,6 +2,7 @@
 #include "io/AtomicFile.h"
 #include "io/ImageIo.h"
 #include "io/JsonText.h"
+#include "net/CpuMemory.h"
 #include "util/Text.h"
 
 #include <QCoreApplication>
@@ -64,6 +65,7 @@ std::vector<cv::Mat> inbetweensForPair(Interpolator &interpolator, const cv::Mat
 Status generateSequence(const Cut &cut, Interpolator &interpolator, const GenerationRequest &request,
                         const CancelToken *cancel, const GenerationCallbacks &callbacks)
 {
+    const CpuMemoryJobScope memoryScope;
     if (request.factor != 2 && request.factor != 4)
         return Status::usage(toStd(GenerationText::tr("The factor must be 2 or 4, not %1").arg(request.factor)));
     if (cut.count() < 2)

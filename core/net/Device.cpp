@@ -1,4 +1,5 @@
 #include "net/Device.h"
+#include "net/CpuMemory.h"
 
 #include <opencv2/core.hpp>
 
@@ -57,6 +58,7 @@ void configureThreads(int threads)
     // thread per logical CPU of its own next to LibTorch's.
     cv::setNumThreads(n);
     if (!configured) {
+        installCpuMemoryCache();
         // Inter-op parallelism is only settable once, before any parallel work.
         try {
             torch::set_num_interop_threads(1);

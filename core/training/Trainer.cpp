@@ -1,5 +1,6 @@
 #include "training/Trainer.h"
 #include "training/ThreadTuner.h"
+#include "net/CpuMemory.h"
 #include "net/TensorImage.h"
 #include "training/Augmentation.h"
 #include "evaluation/Metrics.h"
@@ -196,6 +197,7 @@ bool TrainingControl::waitWhilePaused()
 
 Status runTraining(const TrainingRequest &request, TrainingControl &control, const TrainingCallbacks &callbacks)
 {
+    const CpuMemoryJobScope memoryScope;
     if (!request.drawings || request.drawings->size() < 3)
         return Status::badInput(toStd(TrainerText::tr("Training needs at least 3 drawings")));
     const cv::Size imageSize = request.drawings->front().size();

@@ -24,6 +24,7 @@
 
 #include "generation/NetworkInterpolator.h"
 #include "io/Cut.h"
+#include "net/CpuMemory.h"
 #include "net/Device.h"
 #include "net/InbetweenNet.h"
 #include "net/LayerTable.h"
@@ -692,6 +693,7 @@ struct GenResult {
     double usefulGflop = 0;   // the padded frame once
     double computedGflop = 0; // every tile, overlaps included
     long peakKiB = -1, baselineKiB = -1;
+    bool bufferCache = true; // large CPU buffers reused (net/CpuMemory.h)
     std::string error;
 };
 
@@ -772,6 +774,10 @@ int childGenerate(const Options &o)
     const int fw = std::atoi(arg("w", "1754").c_str()), fh = std::atoi(arg("h", "1240").c_str());
     const int repeats = std::max(1, std::atoi(arg("repeats", "1").c_str()));
     const bool fullWarmup = arg("warmup", "frame") == "frame";
+    // cache=0: without the cache of large CPU buffers (net/CpuMemory.h), to
+    // show what it saves. Read when configureThreads installs it.
+    if (arg("cache", "1") == "0")
+        setenv("IB_CPU_MEMORY_CACHE", "0", 1);
     configureThreads(o.threads);
     auto dev = resolveDevice(o.device);
     if (!dev.ok()) {
@@ -811,13 +817,13 @@ int childGenerate(const Options &o)
         sum += t;
         check += cv::mean(out)[0];
     }
-    std::printf("IBRESULT best=%.6f mean=%.6f repeats=%d vmhwm=%ld baseline=%ld check=%.6f\n", best, sum / repeats, repeats,
-                procStatusKiB("VmHWM"), baseline, check / repeats);
+    std::printf("IBRESULT best=%.6f mean=%.6f repeats=%d vmhwm=%ld baseline=%ld check=%.6f cache=%d\n", best, sum / repeats, repeats,
+                procStatusKiB("VmHWM"), baseline, check / repeats, cpuMemoryCacheActive() ? 1 : 0);
     return std::isfinite(check) ? 0 : 4;
 }
 
 GenResult measureGeneration(const Options &o, const std::string &label, double width, Precision precision, cv::Size frame,
-                            int repeats, bool fullWarmup)
+                            int repeats, bool fullWarmup, bool bufferCache)
 {
     GenResult r;
     r.label = label;
@@ -839,7 +845,8 @@ GenResult measureGeneration(const Options &o, const std::string &label, double w
                                   "w=" + std::to_string(frame.width),
                                   "h=" + std::to_string(frame.height),
                                   "repeats=" + std::to_string(repeats),
-                                  std::string("warmup=") + (fullWarmup ? "frame" : "tile")};
+                                  std::string("warmup=") + (fullWarmup ? "frame" : "tile"),
+                                  std::string("cache=") + (bufferCache ? "1" : "0")};
     std::string out, error;
     if (!runSelf(args, &out, &error)) {
         r.error = error;
@@ -851,13 +858,16 @@ GenResult measureGeneration(const Options &o, const std::string &label, double w
         return r;
     }
     double best = 0, mean = 0, check = 0;
-    int reps = 0;
+    int reps = 0, cacheUsed = -1;
     long hwm = -1, base = -1;
-    if (std::sscanf(out.c_str() + at, "IBRESULT best=%lf mean=%lf repeats=%d vmhwm=%ld baseline=%ld check=%lf", &best, &mean,
-                    &reps, &hwm, &base, &check) != 6) {
+    if (std::sscanf(out.c_str() + at, "IBRESULT best=%lf mean=%lf repeats=%d vmhwm=%ld baseline=%ld check=%lf cache=%d", &best,
+                    &mean, &reps, &hwm, &base, &check, &cacheUsed) != 7) {
         r.error = "unreadable result from the child process: " + out.substr(at);
         return r;
     }
+    // Under AddressSanitizer (or IB_CPU_MEMORY_CACHE=0 around the bench)
+    // the cache is never installed; say so rather than mislabel the line.
+    r.bufferCache = cacheUsed == 1;
     r.secondsBest = best;
     r.secondsMean = mean;
     r.repeats = reps;
@@ -988,6 +998,7 @@ QJsonObject genJson(const GenResult &r, const Peak &peak)
         o[qs("ratio_to_peak")] = r.computedGflop / r.secondsBest / peakFor(peak, r.precision);
     o[qs("peak_rss_mib")] = r.peakKiB / 1024.0;
     o[qs("rss_before_mib")] = r.baselineKiB / 1024.0;
+    o[qs("buffer_cache")] = r.bufferCache;
     return o;
 }
 
@@ -1284,6 +1295,7 @@ int main(int argc, char **argv)
             cv::Size frame;
             int repeats;
             bool fullWarmup;
+            bool bufferCache = true;
         };
         std::vector<GenConfig> configs;
         for (Precision p : {Precision::Float32, Precision::BFloat16})
@@ -1292,10 +1304,13 @@ int main(int argc, char **argv)
             configs.push_back({"quick (" + shapeLabel(quickWidth) + ")", quickWidth, p, frame, genRepeats, !o.quick});
         // The A4-at-600-dpi frame: its peak memory above all, one timed frame.
         configs.push_back({"width 1", 1.0, Precision::Float32, a4, 1, false});
+        // What the cache of large CPU buffers saves: the first line again
+        // with LibTorch's own allocator (every large tensor a fresh mmap).
+        configs.push_back({"width 1, no buffer cache", 1.0, Precision::Float32, frame, genRepeats, !o.quick, false});
         QJsonArray genJsonArray;
         std::vector<GenResult> results;
         for (const GenConfig &c : configs) {
-            const GenResult r = measureGeneration(o, c.label, c.width, c.precision, c.frame, c.repeats, c.fullWarmup);
+            const GenResult r = measureGeneration(o, c.label, c.width, c.precision, c.frame, c.repeats, c.fullWarmup, c.bufferCache);
             results.push_back(r);
             const std::string size = std::to_string(c.frame.width) + "x" + std::to_string(c.frame.height);
             const std::string what = "generation " + c.label + " " + precisionName(c.precision) + " " +
@@ -1315,6 +1330,8 @@ int main(int argc, char **argv)
                 std::printf("   %-22s %-5s %10s %8.2f %9.1f %8.1f %7.1f%% %6.0f MiB %6.0f MiB\n", c.label.c_str(),
                             precisionName(c.precision), size.c_str(), r.secondsBest, gf, r.usefulGflop / r.secondsBest,
                             pk > 0 ? 100 * gf / pk : 0.0, r.peakKiB / 1024.0, r.baselineKiB / 1024.0);
+                if (r.bufferCache != c.bufferCache)
+                    std::printf("   (the line above ran %s the cache of large CPU buffers)\n", r.bufferCache ? "with" : "without");
             }
             std::fflush(stdout);
             genJsonArray.append(genJson(r, peak));

@@ -1,0 +1,122 @@
+// The cache of large CPU tensor buffers (net/CpuMemory.h): a freed buffer
+// comes back for the next tensor of its size, small tensors and much
+// smaller requests do not take cached buffers, the limit holds, a job's end
+// frees the cache, and tensors allocated and freed on several threads keep
+// their contents.
+#include "TestSupport.h"
+#include "net/CpuMemory.h"
+
+#include <QtTest>
+
+#include <thread>
+
+using namespace ib;
+
+namespace {
+constexpr size_t kMiB = size_t(1) << 20;
+// A float tensor of exactly `mib` MiB.
+torch::Tensor tensorOfMiB(int64_t mib) { return torch::empty({mib, int64_t(kMiB / sizeof(float))}); }
+} // namespace
+
+class TestCpuMemory : public QObject {
+    Q_OBJECT
+private Q_SLOTS:
+    void initTestCase()
+    {
+        test::useTestThreads(); // installs the cache
+        if (!cpuMemoryCacheActive())
+            QSKIP("the buffer cache is not installed in this build (AddressSanitizer) or was turned off (IB_CPU_MEMORY_CACHE=0)");
+    }
+
+    void init() { releaseCachedCpuMemory(); }
+
+    void aFreedBufferServesTheNextTensorOfItsSize()
+    {
+        torch::Tensor a = tensorOfMiB(16);
+        void *first = a.data_ptr();
+        QCOMPARE(cpuMemoryStats().liveBytes, 16 * kMiB);
+        a = torch::Tensor();
+        QCOMPARE(cpuMemoryStats().cachedBytes, 16 * kMiB);
+        QCOMPARE(cpuMemoryStats().liveBytes, size_t(0));
+        const size_t hits = cpuMemoryStats().hits;
+        torch::Tensor b = tensorOfMiB(16);
+        QCOMPARE(b.data_ptr(), first);
+        QCOMPARE(cpuMemoryStats().hits, hits + 1);
+        QCOMPARE(cpuMemoryStats().cachedBytes, size_t(0));
+        // Sizes are rounded up to whole 2 MiB pages: 15 MiB + 1 byte takes
+        // a 16 MiB buffer, and a freed one of 16 MiB serves it.
+        b = torch::Tensor();
+        torch::Tensor c = torch::empty({int64_t(15 * kMiB + 1)}, torch::kUInt8);
+        QCOMPARE(c.data_ptr(), first);
+    }
+
+    void smallTensorsAndMuchSmallerRequestsAreNotServedFromTheCache()
+    {
+        torch::Tensor small = torch::empty({1000});
+        small = torch::Tensor();
+        QCOMPARE(cpuMemoryStats().cachedBytes, size_t(0));
+
+        torch::Tensor big = tensorOfMiB(64);
+        void *bigBuffer = big.data_ptr();
+        big = torch::Tensor();
+        QCOMPARE(cpuMemoryStats().cachedBytes, 64 * kMiB);
+        // 16 MiB would waste three quarters of the cached 64 MiB.
+        torch::Tensor other = tensorOfMiB(16);
+        QVERIFY(other.data_ptr() != bigBuffer);
+        QCOMPARE(cpuMemoryStats().cachedBytes, 64 * kMiB);
+        // 56 MiB is within a quarter of it: 56 · 1.25 = 70 ≥ 64.
+        torch::Tensor close = tensorOfMiB(56);
+        QCOMPARE(close.data_ptr(), bigBuffer);
+    }
+
+    void theLimitHolds()
+    {
+        setCacheLimitBytesForTesting(20 * kMiB);
+        torch::Tensor a = tensorOfMiB(16);
+        torch::Tensor b = tensorOfMiB(8);
+        a = torch::Tensor();
+        QCOMPARE(cpuMemoryStats().cachedBytes, 16 * kMiB);
+        b = torch::Tensor(); // 16 + 8 > 20: freed, not cached
+        QCOMPARE(cpuMemoryStats().cachedBytes, 16 * kMiB);
+        setCacheLimitBytesForTesting(0);
+    }
+
+    void aJobScopeFreesTheCacheWhenItEnds()
+    {
+        {
+            const CpuMemoryJobScope scope;
+            torch::Tensor a = tensorOfMiB(8);
+            a = torch::Tensor();
+            QCOMPARE(cpuMemoryStats().cachedBytes, 8 * kMiB);
+        }
+        QCOMPARE(cpuMemoryStats().cachedBytes, size_t(0));
+    }
+
+    void tensorsOfSeveralThreadsKeepTheirContents()
+    {
+        constexpr int kThreads = 4;
+        constexpr int kRounds = 50;
+        std::vector<int> wrong(kThreads, 0);
+        std::vector<std::thread> threads;
+        for (int t = 0; t < kThreads; ++t) {
+            threads.emplace_back([t, &wrong] {
+                for (int round = 0; round < kRounds; ++round) {
+                    // 2–5 MiB: the sizes the threads ask for overlap.
+                    torch::Tensor x = torch::full({int64_t((2 + (round + t) % 4) * kMiB / sizeof(float))}, float(t * 1000 + round));
+                    std::this_thread::yield();
+                    if (x.min().item<float>() != float(t * 1000 + round) || x.max().item<float>() != float(t * 1000 + round))
+                        ++wrong[size_t(t)];
+                }
+            });
+        }
+        for (auto &th : threads)
+            th.join();
+        for (int t = 0; t < kThreads; ++t)
+            QCOMPARE(wrong[size_t(t)], 0);
+        QCOMPARE(cpuMemoryStats().liveBytes, size_t(0));
+        QVERIFY(cpuMemoryStats().hits > 0);
+    }
+};
+
+QTEST_GUILESS_MAIN(TestCpuMemory)
+#include "tst_cpumemory.moc"
