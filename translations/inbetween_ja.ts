@@ -833,6 +833,14 @@ Run &apos;inbetween COMMAND --help&apos; for the options of a command.</source>
         <source>Timesheet: %1</source>
         <translation>タイムシート: %1</translation>
     </message>
+    <message>
+        <source>Also score the trained model generating in the other precision (fp32 and bf16).</source>
+        <translation>学習したモデルをもう一方の精度（fp32 と bf16）で生成したものも採点します。</translation>
+    </message>
+    <message>
+        <source>%1 against %2: CD %3 against %4 (%5 %), PSNR %6 against %7 dB</source>
+        <translation>%1 と %2 の比較: CD %3 対 %4（%5 %）、PSNR %6 対 %7 dB</translation>
+    </message>
 </context>
 <context>
     <name>Cut</name>

@@ -21,6 +21,7 @@
 #include <QSysInfo>
 #include <QTemporaryDir>
 
+#include <algorithm>
 #include <chrono>
 #include <fstream>
 #include <memory>
@@ -41,11 +42,28 @@ struct ModelTrainingOptions {
     torch::Device device = torch::kCPU;
     double maxSeconds = 300;
     ProgressStyle progress = ProgressStyle::Auto;
+    // Also generate with the trained weights in the other precision
+    // (fp32 ↔ bf16), scored as a method of its own.
+    bool otherPrecision = false;
+};
+
+// Another name for an interpolator, so that one network generating in two
+// precisions shows as two methods.
+class NamedInterpolator : public Interpolator {
+public:
+    NamedInterpolator(std::unique_ptr<Interpolator> inner, std::string name) : m_inner(std::move(inner)), m_name(std::move(name)) {}
+    cv::Mat interpolate(const cv::Mat &first, const cv::Mat &second) override { return m_inner->interpolate(first, second); }
+    std::string name() const override { return m_name; }
+
+private:
+    std::unique_ptr<Interpolator> m_inner;
+    std::string m_name;
 };
 
 // The trained method and what it cost.
 struct TrainedModel {
     std::unique_ptr<Interpolator> interpolator;
+    std::unique_ptr<Interpolator> otherPrecision; // with ModelTrainingOptions::otherPrecision
     double trainingSeconds = 0; // wall time of the training run
     int64_t iterations = 0;
     bool refinementAccepted = true; // see CheckpointInfo
@@ -119,6 +137,13 @@ Result<TrainedModel> trainModelForEvaluation(const std::vector<cv::Mat> &cutDraw
     TrainedModel model;
     model.interpolator = std::make_unique<NetworkInterpolator>(*net, options.device, options.settings.precision, TilingSettings{},
                                                                 InferenceOptions::from(checkpoint->info().settings, checkpoint->info().refinementAccepted));
+    if (options.otherPrecision) {
+        const Precision other = options.settings.precision == Precision::Float32 ? Precision::BFloat16 : Precision::Float32;
+        model.otherPrecision = std::make_unique<NamedInterpolator>(
+            std::make_unique<NetworkInterpolator>(*net, options.device, other, TilingSettings{},
+                                                  InferenceOptions::from(checkpoint->info().settings, checkpoint->info().refinementAccepted)),
+            std::string("model-") + precisionName(other));
+    }
     model.trainingSeconds = seconds;
     model.iterations = checkpoint->info().iteration;
     model.description = EvalText::tr("preset %1 (%2 mode, %3), %4 iterations in %5 s on %6")
@@ -199,11 +224,11 @@ QString tableRow(const QString &first, const QString &method, const FrameScores 
 
 // The best baseline by the headline metric: lowest CD for line art,
 // highest PSNR for colour (issue 7). Empty when there is no baseline.
-QString bestBaseline(const std::vector<MethodEvaluation> &results, bool lineArt, const std::string &modelName)
+QString bestBaseline(const std::vector<MethodEvaluation> &results, bool lineArt, const std::vector<std::string> &modelNames)
 {
     const MethodEvaluation *best = nullptr;
     for (const MethodEvaluation &m : results) {
-        if (m.method == modelName)
+        if (std::find(modelNames.begin(), modelNames.end(), m.method) != modelNames.end())
             continue;
         if (!best || (lineArt ? m.mean.chamfer < best->mean.chamfer : m.mean.psnr > best->mean.psnr))
             best = &m;
@@ -231,8 +256,9 @@ int runEvaluate(const QStringList &arguments)
     const QCommandLineOption progress(QStringLiteral("progress"), EvalText::tr("auto, bar, lines, json or none."), QStringLiteral("STYLE"), QStringLiteral("auto"));
     const QCommandLineOption json(QStringLiteral("json"), EvalText::tr("Also write the report as JSON to FILE."), QStringLiteral("FILE"));
     const QCommandLineOption factor(QStringLiteral("factor"), EvalText::tr("2: hold out every second frame; 4: keep every fourth frame and hold out the 1/4, 1/2, 3/4 frames (default 2)."), QStringLiteral("F"), QStringLiteral("2"));
+    const QCommandLineOption comparePrecision(QStringLiteral("compare-precision"), EvalText::tr("Also score the trained model generating in the other precision (fp32 and bf16)."));
     const QCommandLineOption baselinesOnly(QStringLiteral("baselines-only"), EvalText::tr("Score only the baselines (no training)."));
-    parser.addOptions({minutes, preset, device, threads, progress, json, factor, baselinesOnly});
+    parser.addOptions({minutes, preset, device, threads, progress, json, factor, comparePrecision, baselinesOnly});
     if (auto code = parseOrExit(parser, arguments, EvalText::tr("Hold-out evaluation: train on part of a real sequence, predict the frames left out, score the model and the baselines.")))
         return *code;
     if (parser.positionalArguments().size() != 1)
@@ -317,6 +343,7 @@ int runEvaluate(const QStringList &arguments)
         trainingOptions.device = *dev;
         trainingOptions.maxSeconds = trainMinutes * 60.0;
         trainingOptions.progress = *style;
+        trainingOptions.otherPrecision = parser.isSet(comparePrecision);
         printError(EvalText::tr("Training the model on the %1 cut drawings for %2 min (preset %3, %4 mode, %5)")
                        .arg(cut.count()).arg(trainMinutes).arg(presetName,
                             QString::fromLatin1(modeName(settings->mode)), QString::fromStdString(dev->str())));
@@ -333,8 +360,15 @@ int runEvaluate(const QStringList &arguments)
     CrossFadeInterpolator crossFade;
     OpticalFlowInterpolator flow;
     std::vector<Interpolator *> methods;
-    if (model)
+    std::vector<std::string> modelNames;
+    if (model) {
         methods.push_back(model->interpolator.get());
+        modelNames.push_back(model->interpolator->name());
+        if (model->otherPrecision) {
+            methods.push_back(model->otherPrecision.get());
+            modelNames.push_back(model->otherPrecision->name());
+        }
+    }
     methods.push_back(&repeat);
     methods.push_back(&crossFade);
     methods.push_back(&flow);
@@ -387,11 +421,20 @@ int runEvaluate(const QStringList &arguments)
             printLine(tableRow(EvalText::tr("mean 1/4,3/4"), QString::fromStdString(m.method), m.meanQuarters));
     }
     printLine(QString());
-    const QString best = bestBaseline(results, info.lineArt, modelName);
+    const QString best = bestBaseline(results, info.lineArt, modelNames);
     printLine(EvalText::tr("Best baseline by %1: %2").arg(info.lineArt ? EvalText::tr("CD") : EvalText::tr("PSNR"), best));
     if (model)
         printLine(EvalText::tr("Model: %1").arg(model->description));
-    else
+    if (model && model->otherPrecision && results.size() >= 2) {
+        // results follow `methods`: the model, then the other precision.
+        const FrameScores &mine = results[0].mean, &other = results[1].mean;
+        printLine(EvalText::tr("%1 against %2: CD %3 against %4 (%5 %), PSNR %6 against %7 dB")
+                      .arg(QString::fromStdString(results[1].method), QString::fromStdString(results[0].method))
+                      .arg(other.chamfer, 0, 'f', 3).arg(mine.chamfer, 0, 'f', 3)
+                      .arg(mine.chamfer > 0 ? 100.0 * (other.chamfer - mine.chamfer) / mine.chamfer : 0.0, 0, 'f', 2)
+                      .arg(other.psnr, 0, 'f', 3).arg(mine.psnr, 0, 'f', 3));
+    }
+    if (!model)
         printLine(EvalText::tr("Model: not trained (--baselines-only)"));
 
     if (parser.isSet(json)) {
@@ -431,7 +474,7 @@ int runEvaluate(const QStringList &arguments)
         for (const MethodEvaluation &m : results) {
             QJsonObject mo;
             mo[QStringLiteral("name")] = QString::fromStdString(m.method);
-            mo[QStringLiteral("is_model")] = m.method == modelName;
+            mo[QStringLiteral("is_model")] = std::find(modelNames.begin(), modelNames.end(), m.method) != modelNames.end();
             mo[QStringLiteral("prediction_seconds")] = m.predictionSeconds;
             mo[QStringLiteral("mean")] = scoresJson(m.mean);
             if (f == 4) {

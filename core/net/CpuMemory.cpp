@@ -7,11 +7,13 @@
 #include <atomic>
 #include <cstdlib>
 #include <cstring>
+#include <malloc.h>
 #include <map>
 #include <mutex>
 #include <sys/mman.h>
 #include <unistd.h>
 #include <unordered_map>
+#include <vector>
 
 #if defined(__SANITIZE_ADDRESS__)
 #define IB_UNDER_ASAN 1
@@ -39,6 +41,7 @@ struct Cache {
     std::multimap<size_t, void *> free;        // cached buffers by size
     size_t cachedBytes = 0;
     size_t liveBytes = 0;
+    size_t liveHighWater = 0; // the most liveBytes has been
     size_t hits = 0;
     size_t misses = 0;
     size_t limitOverride = 0;
@@ -88,6 +91,7 @@ void *allocateLarge(size_t n)
 {
     const size_t size = roundUp(n, kBufferAlignment);
     Cache &c = cache();
+    std::vector<void *> toFree;
     {
         std::lock_guard lock(c.mutex);
         // The smallest cached buffer that fits without wasting more than a
@@ -100,11 +104,27 @@ void *allocateLarge(size_t n)
             c.cachedBytes -= got;
             c.live.emplace(p, got);
             c.liveBytes += got;
+            c.liveHighWater = std::max(c.liveHighWater, c.liveBytes);
             ++c.hits;
             return p;
         }
         ++c.misses;
+        // A size the cache cannot serve (an edge tile, a new crop). Keep
+        // what is cached plus what is live within twice the most ever live
+        // at once: enough for the few tile sizes of one frame to stay
+        // cached, while a frame of many sizes (3508×2480) does not grow the
+        // cache past what its work needs. Largest buffers go first.
+        const size_t liveAfter = c.liveBytes + size;
+        const size_t bound = 2 * std::max(c.liveHighWater, liveAfter);
+        while (!c.free.empty() && c.cachedBytes + liveAfter > bound) {
+            auto largest = std::prev(c.free.end());
+            c.cachedBytes -= largest->first;
+            toFree.push_back(largest->second);
+            c.free.erase(largest);
+        }
     }
+    for (void *old : toFree)
+        std::free(old);
     void *p = nullptr;
     if (posix_memalign(&p, kBufferAlignment, size) != 0) {
         // What the cache holds may be what is missing.
@@ -119,6 +139,7 @@ void *allocateLarge(size_t n)
     std::lock_guard lock(c.mutex);
     c.live.emplace(p, size);
     c.liveBytes += size;
+    c.liveHighWater = std::max(c.liveHighWater, c.liveBytes);
     return p;
 }
 
@@ -153,6 +174,17 @@ bool installCpuMemoryCache()
         if (setting && std::strcmp(setting, "0") == 0)
             return false;
         cache();
+        // glibc raises its mmap threshold each time a mapped block is freed,
+        // up to 32 MiB, so that blocks of that size come from the heap and
+        // are reused. LibTorch's large frees no longer reach it, so without
+        // this the threshold stays low and every OpenCV image above 128 KiB
+        // (tiles, masks, frames) is mapped, faulted in and unmapped again
+        // (measured: a ¼-width frame took 0.79 s instead of 0.35 s). Fixed
+        // values keep what the dynamic rule reached before; the heap's top
+        // is returned to the system beyond 128 MiB, and all free memory at
+        // the end of a job (releaseCachedCpuMemory).
+        mallopt(M_MMAP_THRESHOLD, 32 << 20);
+        mallopt(M_TRIM_THRESHOLD, 128 << 20);
         // Priority above the default allocator's (0); the allocator lives
         // as long as the process.
         c10::SetCPUAllocator(new CachingCpuAllocator, 1);
@@ -173,8 +205,11 @@ void releaseCachedCpuMemory()
         std::lock_guard lock(c.mutex);
         buffers.swap(c.free);
         c.cachedBytes = 0;
+        c.liveHighWater = c.liveBytes; // the next job sets its own
     }
     freeAll(buffers);
+    if (g_active.load())
+        malloc_trim(0); // what glibc's heap keeps free, OpenCV's images included
 }
 
 CpuMemoryStats cpuMemoryStats()

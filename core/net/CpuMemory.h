@@ -14,7 +14,9 @@
 // cache holds at most cacheLimitBytes() (freed buffers beyond it go back to
 // the system), and releaseCachedCpuMemory() returns all of it — called when
 // a training run or a generation ends, so an idle studio does not keep the
-// memory of its last job.
+// memory of its last job. Installing it also fixes glibc's mmap threshold
+// at 32 MiB (see installCpuMemoryCache) so that OpenCV's images below that
+// keep coming from the reused heap.
 //
 // Not installed under AddressSanitizer (reusing buffers would hide
 // use-after-free from it), nor when the environment sets

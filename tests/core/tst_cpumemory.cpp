@@ -81,6 +81,32 @@ private Q_SLOTS:
         setCacheLimitBytesForTesting(0);
     }
 
+    void cachedAndLiveStayWithinTwiceTheMostEverLive()
+    {
+        auto allocate = [](int mib, int count) {
+            std::vector<torch::Tensor> v;
+            for (int i = 0; i < count; ++i)
+                v.push_back(tensorOfMiB(mib));
+            return v;
+        };
+        // Three 8 MiB buffers live at once: the most ever live is 24 MiB.
+        allocate(8, 3);
+        QCOMPARE(cpuMemoryStats().cachedBytes, 24 * kMiB);
+        // 6 MiB does not take an 8 MiB buffer (8 > 6 · 1.25): three new
+        // ones, 24 + 18 = 42 ≤ 48, nothing freed.
+        allocate(6, 3);
+        QCOMPARE(cpuMemoryStats().cachedBytes, 42 * kMiB);
+        // 4 MiB takes neither. The first: 42 + 4 = 46 ≤ 48. The second
+        // would make 50: one 8 MiB buffer is freed (34 + 8 = 42). The
+        // third: 34 + 12 = 46.
+        {
+            const auto four = allocate(4, 3);
+            QCOMPARE(cpuMemoryStats().cachedBytes, 34 * kMiB);
+            QCOMPARE(cpuMemoryStats().liveBytes, 12 * kMiB);
+        }
+        QCOMPARE(cpuMemoryStats().cachedBytes, 46 * kMiB);
+    }
+
     void aJobScopeFreesTheCacheWhenItEnds()
     {
         {
