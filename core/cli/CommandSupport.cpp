@@ -2,6 +2,7 @@
 #include "cli/Commands.h"
 
 #include <QCoreApplication>
+#include <QJsonDocument>
 
 #include <atomic>
 #include <chrono>
@@ -47,6 +48,29 @@ InterruptWatcher::~InterruptWatcher()
 {
     m_done.store(true);
     m_thread.join();
+}
+
+QString jsonLine(const QJsonObject &object)
+{
+    return QString::fromUtf8(QJsonDocument(object).toJson(QJsonDocument::Compact));
+}
+
+FrameProgress::FrameProgress(TerminalProgress &bar, QString label)
+    : m_bar(bar), m_label(label.toStdString())
+{
+}
+
+void FrameProgress::update(int framesDone, int framesTotal)
+{
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - m_started).count();
+    const double eta = framesDone > 0 ? elapsed / framesDone * (framesTotal - framesDone) : -1;
+    QJsonObject o;
+    o[QStringLiteral("event")] = QStringLiteral("progress");
+    o[QStringLiteral("frame")] = framesDone;
+    o[QStringLiteral("frames_total")] = framesTotal;
+    o[QStringLiteral("eta_seconds")] = eta;
+    m_bar.update(m_label, framesTotal > 0 ? double(framesDone) / framesTotal : -1, eta,
+                 CliText::tr("frame %1/%2").arg(framesDone).arg(framesTotal).toStdString(), jsonLine(o).toStdString());
 }
 
 void printLine(const QString &text)

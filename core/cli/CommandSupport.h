@@ -9,7 +9,10 @@
 #include "util/Status.h"
 
 #include <QCommandLineParser>
+#include <QJsonObject>
 #include <QString>
+
+#include <chrono>
 
 #include <functional>
 #include <optional>
@@ -33,6 +36,22 @@ std::optional<ProgressStyle> parseProgressStyle(const QString &name);
 // The preset plus overrides from the command line. Fails for unknown names.
 Result<TrainingSettings> settingsFromOptions(const QString &preset, const QString &mode, const QString &precision,
                                              const Cut &cut);
+
+// One JSON object on one line, for --progress json.
+QString jsonLine(const QJsonObject &object);
+
+// Progress of work counted in frames (generate, export): the bar with its
+// ETA, or one line {"event":"progress","frame","frames_total","eta_seconds"}.
+class FrameProgress {
+public:
+    FrameProgress(TerminalProgress &bar, QString label);
+    void update(int framesDone, int framesTotal);
+
+private:
+    TerminalProgress &m_bar;
+    std::string m_label;
+    std::chrono::steady_clock::time_point m_started = std::chrono::steady_clock::now();
+};
 
 // Calls `onInterrupt` (from a watcher thread) when SIGINT or SIGTERM arrives
 // while this object lives.

@@ -21,7 +21,6 @@ struct TrainText {
     Q_DECLARE_TR_FUNCTIONS(Cli)
 };
 
-QString jsonLine(const QJsonObject &o) { return QString::fromUtf8(QJsonDocument(o).toJson(QJsonDocument::Compact)); }
 } // namespace
 
 int runTrain(const QStringList &arguments)
@@ -228,18 +227,8 @@ int runGenerate(const QStringList &arguments)
     request.extension = "." + ext.toStdString();
     TerminalProgress bar(*style);
     GenerationCallbacks callbacks;
-    const auto started = std::chrono::steady_clock::now();
-    callbacks.onProgress = [&](const GenerationProgress &p) {
-        const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-        const double eta = p.framesDone > 0 ? elapsed / p.framesDone * (p.framesTotal - p.framesDone) : -1;
-        QJsonObject o;
-        o[QStringLiteral("event")] = QStringLiteral("progress");
-        o[QStringLiteral("frame")] = p.framesDone;
-        o[QStringLiteral("frames_total")] = p.framesTotal;
-        o[QStringLiteral("eta_seconds")] = eta;
-        bar.update(TrainText::tr("generate").toStdString(), double(p.framesDone) / p.framesTotal, eta,
-                   TrainText::tr("frame %1/%2").arg(p.framesDone).arg(p.framesTotal).toStdString(), jsonLine(o).toStdString());
-    };
+    FrameProgress frameProgress(bar, TrainText::tr("generate"));
+    callbacks.onProgress = [&](const GenerationProgress &p) { frameProgress.update(p.framesDone, p.framesTotal); };
     CancelToken cancel;
     Status status;
     {

@@ -34,7 +34,6 @@ struct EvalText {
     Q_DECLARE_TR_FUNCTIONS(Cli)
 };
 
-QString jsonLine(const QJsonObject &o) { return QString::fromUtf8(QJsonDocument(o).toJson(QJsonDocument::Compact)); }
 
 // What trainModelForEvaluation needs besides the drawings.
 struct ModelTrainingOptions {

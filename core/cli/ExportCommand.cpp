@@ -12,11 +12,8 @@
 #include "util/Text.h"
 
 #include <QCoreApplication>
-#include <QJsonDocument>
-#include <QJsonObject>
 #include <QRegularExpression>
 
-#include <chrono>
 #include <cmath>
 
 namespace ib::cli {
@@ -52,7 +49,6 @@ Timesheet sheetOf(const GeneratedSequence &sequence, double fps)
     return sheet;
 }
 
-QString jsonLine(const QJsonObject &o) { return QString::fromUtf8(QJsonDocument(o).toJson(QJsonDocument::Compact)); }
 } // namespace
 
 int runExport(const QStringList &arguments)
@@ -142,18 +138,8 @@ int runExport(const QStringList &arguments)
 
     TerminalProgress bar(*style);
     ExportCallbacks callbacks;
-    const auto started = std::chrono::steady_clock::now();
-    callbacks.onProgress = [&](const ExportProgress &p) {
-        const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-        const double eta = p.framesDone > 0 ? elapsed / p.framesDone * (p.framesTotal - p.framesDone) : -1;
-        QJsonObject o;
-        o[QStringLiteral("event")] = QStringLiteral("progress");
-        o[QStringLiteral("frame")] = p.framesDone;
-        o[QStringLiteral("frames_total")] = p.framesTotal;
-        o[QStringLiteral("eta_seconds")] = eta;
-        bar.update(ExportCommandText::tr("export").toStdString(), p.framesTotal > 0 ? double(p.framesDone) / p.framesTotal : -1, eta,
-                   ExportCommandText::tr("frame %1/%2").arg(p.framesDone).arg(p.framesTotal).toStdString(), jsonLine(o).toStdString());
-    };
+    FrameProgress frameProgress(bar, ExportCommandText::tr("export"));
+    callbacks.onProgress = [&](const ExportProgress &p) { frameProgress.update(p.framesDone, p.framesTotal); };
     CancelToken cancel;
     Result<ExportSummary> summary = Status::failure({});
     {

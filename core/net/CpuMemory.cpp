@@ -157,11 +157,15 @@ public:
 
 size_t cacheLimitBytes()
 {
-    const long pages = sysconf(_SC_PHYS_PAGES);
-    const long pageSize = sysconf(_SC_PAGESIZE);
-    if (pages <= 0 || pageSize <= 0)
-        return size_t(1) << 30;
-    return std::min(kMaxCacheBytes, size_t(pages) * size_t(pageSize) / 4);
+    // Read once: it is consulted on every free of a large buffer.
+    static const size_t limit = [] {
+        const long pages = sysconf(_SC_PHYS_PAGES);
+        const long pageSize = sysconf(_SC_PAGESIZE);
+        if (pages <= 0 || pageSize <= 0)
+            return size_t(1) << 30;
+        return std::min(kMaxCacheBytes, size_t(pages) * size_t(pageSize) / 4);
+    }();
+    return limit;
 }
 
 bool installCpuMemoryCache()
