@@ -1550,6 +1550,10 @@ Run &apos;inbetween COMMAND --help&apos; for the options of a command.</source>
         <source>This cut has too few drawings to check the network&apos;s correction on drawings it did not learn; generation will use the aligned drawings</source>
         <translation>このカットは絵の枚数が少なく、学習していない絵でネットワークの補正を確認できません。生成には位置合わせした絵を使います</translation>
     </message>
+    <message>
+        <source>%1, blended %2 % with the cross-fade</source>
+        <translation>%1、クロスフェードと %2 % 混合</translation>
+    </message>
 </context>
 <context>
     <name>Xdts</name>

@@ -85,60 +85,84 @@ AlignedPair MotionAligner::alignTowardMiddle(const cv::Mat &first, const cv::Mat
     const cv::Mat backward = flow(second, first);
     if (m_mode == DrawingMode::Scan)
         return {splatInkByFlow(first, forward, 0.5), splatInkByFlow(second, backward, 0.5)};
-    return {warpByFlow(first, forward, 0.5), warpByFlow(second, backward, 0.5)};
+    return {celTowardMiddle(first, forward), celTowardMiddle(second, backward)};
+}
+
+cv::Mat MotionAligner::celTowardMiddle(const cv::Mat &drawing, const cv::Mat &flow) const
+{
+    const cv::Mat warped = warpByFlow(drawing, flow, 0.5);
+    if (m_motion.warpShare >= 1.0)
+        return warped;
+    cv::Mat blended;
+    cv::addWeighted(warped, m_motion.warpShare, drawing, 1.0 - m_motion.warpShare, 0.0, blended);
+    return blended;
 }
 
 MotionSettings calibrateMotion(const std::vector<cv::Mat> &drawings, DrawingMode mode)
 {
     constexpr size_t kMaxTriplets = 6;
     constexpr double kSwitchMargin = 0.95;
-    std::vector<MotionSettings> candidates;
+    std::vector<MotionSettings> flows;
     if (mode == DrawingMode::Scan)
-        candidates = {{MotionFlow::Blur, 0.01}, {MotionFlow::Blur, 0.02}, {MotionFlow::DistanceField, 0}, {MotionFlow::Hold, 0}};
+        flows = {{MotionFlow::Blur, 0.01}, {MotionFlow::Blur, 0.02}, {MotionFlow::DistanceField, 0}, {MotionFlow::Hold, 0}};
     else
-        candidates = {{MotionFlow::Blur, 0.005}, {MotionFlow::Blur, 0.01}, {MotionFlow::Hold, 0}};
+        flows = {{MotionFlow::Blur, 0.005}, {MotionFlow::Blur, 0.01}, {MotionFlow::Hold, 0}};
+    // Cels: every flow is also tried blended with the cross-fade. The flow is
+    // measured once per candidate; the blends only re-weigh its warps.
+    const std::vector<double> shares = mode == DrawingMode::Scan ? std::vector<double>{1.0} : std::vector<double>{1.0, 0.75, 0.5, 0.25};
 
     std::vector<size_t> starts;
     for (size_t i = 0; i + 2 < drawings.size(); ++i)
         if (cv::norm(drawings[i], drawings[i + 2], cv::NORM_INF) > 0)
             starts.push_back(i);
     if (starts.empty())
-        return candidates.front();
+        return flows.front();
     const size_t n = std::min(kMaxTriplets, starts.size());
 
-    double defaultScore = 0, bestScore = 0;
-    size_t best = 0;
-    for (size_t c = 0; c < candidates.size(); ++c) {
-        MotionAligner aligner(mode, candidates[c]);
-        double score = 0;
+    MotionSettings best = flows.front();
+    double defaultScore = -1, bestScore = 0;
+    for (const MotionSettings &flow : flows) {
+        const bool hold = flow.flow == MotionFlow::Hold;
+        const std::vector<double> tried = hold ? std::vector<double>{1.0} : shares;
+        std::vector<double> scores(tried.size(), 0.0);
+        MotionAligner aligner(mode, flow);
         for (size_t k = 0; k < n; ++k) {
             const size_t i = starts[k * starts.size() / n];
             const cv::Mat &target = drawings[i + 1];
             if (mode == DrawingMode::Scan) {
                 // Line art uses the first splat only.
-                score += chamferTerms(aligner.firstTowardMiddle(drawings[i], drawings[i + 2]), target, kLineThreshold).chamfer();
-            } else {
-                const AlignedPair pair = aligner.alignTowardMiddle(drawings[i], drawings[i + 2]);
-                cv::Mat mean, diff;
-                cv::addWeighted(pair.first, 0.5, pair.second, 0.5, 0.0, mean);
-                cv::subtract(mean, target, diff, cv::noArray(), CV_64F);
-                score += diff.dot(diff);
+                scores[0] += chamferTerms(aligner.firstTowardMiddle(drawings[i], drawings[i + 2]), target, kLineThreshold).chamfer();
+                continue;
+            }
+            const AlignedPair pair = aligner.alignTowardMiddle(drawings[i], drawings[i + 2]);
+            cv::Mat warpMean, crossFade;
+            cv::addWeighted(pair.first, 0.5, pair.second, 0.5, 0.0, warpMean);
+            cv::addWeighted(drawings[i], 0.5, drawings[i + 2], 0.5, 0.0, crossFade);
+            for (size_t s = 0; s < tried.size(); ++s) {
+                cv::Mat predicted, diff;
+                cv::addWeighted(warpMean, tried[s], crossFade, 1.0 - tried[s], 0.0, predicted);
+                cv::subtract(predicted, target, diff, cv::noArray(), CV_64F);
+                scores[s] += diff.dot(diff);
             }
         }
-        if (c == 0) {
-            defaultScore = bestScore = score;
-        } else if (score < bestScore) {
-            bestScore = score;
-            best = c;
+        for (size_t s = 0; s < tried.size(); ++s) {
+            MotionSettings candidate = flow;
+            candidate.warpShare = tried[s];
+            if (defaultScore < 0) {
+                defaultScore = bestScore = scores[s];
+            } else if (scores[s] < bestScore) {
+                bestScore = scores[s];
+                best = candidate;
+            }
         }
     }
-    return bestScore < kSwitchMargin * defaultScore ? candidates[best] : candidates.front();
+    return bestScore < kSwitchMargin * defaultScore ? best : flows.front();
 }
 
 cv::Mat MotionAligner::firstTowardMiddle(const cv::Mat &first, const cv::Mat &second)
 {
     const cv::Mat forward = flow(first, second);
-    return m_mode == DrawingMode::Scan ? splatInkByFlow(first, forward, 0.5) : warpByFlow(first, forward, 0.5);
+    return m_mode == DrawingMode::Scan ? splatInkByFlow(first, forward, 0.5) : celTowardMiddle(first, forward);
 }
 
 cv::Mat warpByFlow(const cv::Mat &image, const cv::Mat &flow, double fraction)

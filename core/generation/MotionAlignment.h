@@ -39,6 +39,13 @@ bool parseMotionFlow(const std::string &name, MotionFlow *out);
 struct MotionSettings {
     MotionFlow flow = MotionFlow::Blur;
     double blur = 0; // fraction of the shorter side; 0: the mode's default
+    // Cels only: each aligned drawing is warpShare × its warp plus
+    // (1 − warpShare) × the drawing itself, so the mean of the pair is that
+    // blend of the optical-flow inbetween and the cross-fade. Where the flow
+    // is unsure, the blend's errors partly cancel (PSNR), and a per-cut
+    // share measured better than either end on ../shared/data
+    // (docs/quality.md). Line art is always moved whole (splatting).
+    double warpShare = 1.0;
 };
 
 struct AlignedPair {
@@ -68,6 +75,9 @@ public:
     static double defaultBlur(DrawingMode mode);
 
 private:
+    // A cel moved halfway along `flow`, blended with itself by warpShare.
+    cv::Mat celTowardMiddle(const cv::Mat &drawing, const cv::Mat &flow) const;
+
     DrawingMode m_mode;
     MotionSettings m_motion;
     cv::Ptr<cv::DISOpticalFlow> m_dis;
@@ -80,7 +90,8 @@ private:
 // line art, squared error of the two warps' mean for cels. The default
 // (blur) is kept unless another is more than 5 % better, so a cut whose
 // triplets do not tell them apart keeps the default. Candidates: line art
-// blur 1 %, blur 2 %, distance field, hold; cels blur 0.5 %, 1 %, hold.
+// blur 1 %, blur 2 %, distance field, hold; cels blur 0.5 %, 1 %, each with
+// a warp share of 1, ¾, ½ or ¼, and hold.
 // With fewer than three distinct drawings the default is returned.
 MotionSettings calibrateMotion(const std::vector<cv::Mat> &drawings, DrawingMode mode);
 

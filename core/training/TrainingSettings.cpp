@@ -125,6 +125,7 @@ QJsonObject TrainingSettings::toJson() const
     o[QStringLiteral("cleanOutput")] = cleanOutput;
     o[QStringLiteral("motionFlow")] = QString::fromLatin1(motionFlowName(motion.flow));
     o[QStringLiteral("motionBlur")] = motion.blur;
+    o[QStringLiteral("motionWarpShare")] = motion.warpShare;
     return o;
 }
 
@@ -187,6 +188,9 @@ std::optional<TrainingSettings> TrainingSettings::fromJson(const QJsonObject &o,
         return fail("motionFlow");
     if (o.contains(QStringLiteral("motionBlur")) && !number("motionBlur", 0, 1, &s.motion.blur))
         return fail("motionBlur");
+    // Written since the cel blend with the cross-fade; older files moved cels whole.
+    if (o.contains(QStringLiteral("motionWarpShare")) && !number("motionWarpShare", 0, 1, &s.motion.warpShare))
+        return fail("motionWarpShare");
     return s;
 }
 

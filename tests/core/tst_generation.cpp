@@ -225,6 +225,56 @@ private Q_SLOTS:
         QCOMPARE(d.blur, 0.01);
     }
 
+    // A cel pair aligned with warp share ½ is, pixel for pixel, half the
+    // warped drawing and half the drawing itself: the pair's mean is then
+    // the mean of the optical-flow inbetween and the cross-fade.
+    void celWarpShareBlendsWithTheDrawing()
+    {
+        auto disc = [](int cx, cv::Scalar colour) {
+            cv::Mat m(64, 96, CV_32FC3, cv::Scalar::all(1.0));
+            cv::circle(m, cv::Point(cx, 32), 12, colour, cv::FILLED, cv::LINE_AA);
+            return m;
+        };
+        const cv::Mat a = disc(36, cv::Scalar(0.9, 0.2, 0.1)), b = disc(52, cv::Scalar(0.9, 0.2, 0.1));
+        MotionSettings whole{MotionFlow::Blur, 0.005, 1.0}, half{MotionFlow::Blur, 0.005, 0.5};
+        MotionAligner moved(DrawingMode::Cel, whole), blended(DrawingMode::Cel, half);
+        const AlignedPair w = moved.alignTowardMiddle(a, b), h = blended.alignTowardMiddle(a, b);
+        for (const auto &[y, x] : {std::pair{32, 36}, std::pair{32, 44}, std::pair{32, 52}, std::pair{10, 10}}) {
+            for (int c = 0; c < 3; ++c) {
+                QVERIFY(std::abs(h.first.at<cv::Vec3f>(y, x)[c] - (0.5f * w.first.at<cv::Vec3f>(y, x)[c] + 0.5f * a.at<cv::Vec3f>(y, x)[c])) < 1e-5f);
+                QVERIFY(std::abs(h.second.at<cv::Vec3f>(y, x)[c] - (0.5f * w.second.at<cv::Vec3f>(y, x)[c] + 0.5f * b.at<cv::Vec3f>(y, x)[c])) < 1e-5f);
+            }
+        }
+        // Just inside the moved disc, paper in a: the blend is halfway to paper.
+        QVERIFY(std::abs(h.first.at<cv::Vec3f>(32, 53)[1] - 0.5f * (w.first.at<cv::Vec3f>(32, 53)[1] + 1.0f)) < 1e-5f);
+        QVERIFY(w.first.at<cv::Vec3f>(32, 53)[1] < 0.4f);
+        QCOMPARE(a.at<cv::Vec3f>(32, 53)[1], 1.0f);
+    }
+
+    // Cel calibration: a disc that moves is inbetweened by the flow alone
+    // (any share of the cross-fade leaves a ghost at both ends); a disc
+    // that fades from red to blue in place is the cross-fade exactly.
+    void celCalibrationPicksFlowOrCrossFade()
+    {
+        auto disc = [](int cx, double t) {
+            cv::Mat m(96, 128, CV_32FC3, cv::Scalar::all(1.0));
+            cv::circle(m, cv::Point(cx, 48), 16, cv::Scalar(1.0 - t, 0.1, t), cv::FILLED, cv::LINE_AA);
+            return m;
+        };
+        const std::vector<cv::Mat> moving{disc(30, 0), disc(42, 0), disc(54, 0), disc(66, 0), disc(78, 0)};
+        const MotionSettings m = calibrateMotion(moving, DrawingMode::Cel);
+        QVERIFY(m.flow != MotionFlow::Hold);
+        QCOMPARE(m.warpShare, 1.0);
+        const std::vector<cv::Mat> fading{disc(64, 0), disc(64, 0.25), disc(64, 0.5), disc(64, 0.75), disc(64, 1.0)};
+        // Whatever it picked must reproduce the fade: its pair's mean is the
+        // real middle drawing (the cross-fade of 0 and 1 is the disc at 0.5).
+        MotionAligner aligner(DrawingMode::Cel, calibrateMotion(fading, DrawingMode::Cel));
+        const AlignedPair pair = aligner.alignTowardMiddle(fading[0], fading[4]);
+        cv::Mat mean;
+        cv::addWeighted(pair.first, 0.5, pair.second, 0.5, 0.0, mean);
+        QVERIFY(cv::norm(mean, fading[2], cv::NORM_INF) < 0.02);
+    }
+
     // Where two ink pixels land on one pixel the darker wins (no sum past
     // black), and ink moved outside the drawing is dropped.
     void splatKeepsDarkestAndDropsOutside()

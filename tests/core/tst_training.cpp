@@ -299,6 +299,25 @@ private Q_SLOTS:
         NetworkInterpolator used(net, torch::kCPU, Precision::Float32, TilingSettings{}, InferenceOptions::from(s, true));
         QVERIFY(cv::norm(used.interpolate(a, b), expected, cv::NORM_INF) > 0.0);
     }
+
+    // The cel blend is kept with the model; files written before it existed
+    // move cels whole, and a share outside [0, 1] is refused.
+    void motionWarpShareIsStored()
+    {
+        TrainingSettings settings = *presetSettings("aligned");
+        settings.motion = MotionSettings{MotionFlow::Blur, 0.01, 0.25};
+        QJsonObject json = settings.toJson();
+        std::string error;
+        const auto back = TrainingSettings::fromJson(json, &error);
+        QVERIFY2(back.has_value(), error.c_str());
+        QCOMPARE(back->motion.warpShare, 0.25);
+        QCOMPARE(back->motion.blur, 0.01);
+        json.remove(QStringLiteral("motionWarpShare"));
+        QCOMPARE(TrainingSettings::fromJson(json, &error)->motion.warpShare, 1.0);
+        json[QStringLiteral("motionWarpShare")] = 1.5;
+        QVERIFY(!TrainingSettings::fromJson(json, &error).has_value());
+        QVERIFY(error.find("motionWarpShare") != std::string::npos);
+    }
 };
 
 QTEST_GUILESS_MAIN(TestTraining)
