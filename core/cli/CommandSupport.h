@@ -13,7 +13,6 @@
 #include <QString>
 
 #include <chrono>
-
 #include <functional>
 #include <optional>
 #include <thread>

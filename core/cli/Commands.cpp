@@ -20,7 +20,6 @@ namespace {
 struct TrainText {
     Q_DECLARE_TR_FUNCTIONS(Cli)
 };
-
 } // namespace
 
 int runTrain(const QStringList &arguments)

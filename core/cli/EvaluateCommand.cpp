@@ -34,7 +34,6 @@ struct EvalText {
     Q_DECLARE_TR_FUNCTIONS(Cli)
 };
 
-
 // What trainModelForEvaluation needs besides the drawings.
 struct ModelTrainingOptions {
     TrainingSettings settings;

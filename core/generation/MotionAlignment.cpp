@@ -118,6 +118,17 @@ MotionSettings calibrateMotion(const std::vector<cv::Mat> &drawings, DrawingMode
     if (starts.empty())
         return flows.front();
     const size_t n = std::min(kMaxTriplets, starts.size());
+    std::vector<size_t> checked;
+    std::vector<cv::Mat> crossFades; // cels: the same for every flow
+    for (size_t k = 0; k < n; ++k) {
+        const size_t i = starts[k * starts.size() / n];
+        checked.push_back(i);
+        if (mode != DrawingMode::Scan) {
+            cv::Mat crossFade;
+            cv::addWeighted(drawings[i], 0.5, drawings[i + 2], 0.5, 0.0, crossFade);
+            crossFades.push_back(crossFade);
+        }
+    }
 
     MotionSettings best = flows.front();
     double defaultScore = -1, bestScore = 0;
@@ -126,8 +137,8 @@ MotionSettings calibrateMotion(const std::vector<cv::Mat> &drawings, DrawingMode
         const std::vector<double> tried = hold ? std::vector<double>{1.0} : shares;
         std::vector<double> scores(tried.size(), 0.0);
         MotionAligner aligner(mode, flow);
-        for (size_t k = 0; k < n; ++k) {
-            const size_t i = starts[k * starts.size() / n];
+        for (size_t k = 0; k < checked.size(); ++k) {
+            const size_t i = checked[k];
             const cv::Mat &target = drawings[i + 1];
             if (mode == DrawingMode::Scan) {
                 // Line art uses the first splat only.
@@ -135,12 +146,11 @@ MotionSettings calibrateMotion(const std::vector<cv::Mat> &drawings, DrawingMode
                 continue;
             }
             const AlignedPair pair = aligner.alignTowardMiddle(drawings[i], drawings[i + 2]);
-            cv::Mat warpMean, crossFade;
+            cv::Mat warpMean;
             cv::addWeighted(pair.first, 0.5, pair.second, 0.5, 0.0, warpMean);
-            cv::addWeighted(drawings[i], 0.5, drawings[i + 2], 0.5, 0.0, crossFade);
             for (size_t s = 0; s < tried.size(); ++s) {
                 cv::Mat predicted, diff;
-                cv::addWeighted(warpMean, tried[s], crossFade, 1.0 - tried[s], 0.0, predicted);
+                cv::addWeighted(warpMean, tried[s], crossFades[k], 1.0 - tried[s], 0.0, predicted);
                 cv::subtract(predicted, target, diff, cv::noArray(), CV_64F);
                 scores[s] += diff.dot(diff);
             }
