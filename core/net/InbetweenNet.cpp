@@ -1,5 +1,7 @@
 #include "net/InbetweenNet.h"
 
+#include <ATen/autocast_mode.h>
+
 namespace ib {
 
 namespace F = torch::nn::functional;
@@ -29,6 +31,37 @@ namespace {
 torch::nn::Conv2d conv3x3(int in, int out, int stride)
 {
     return torch::nn::Conv2d(torch::nn::Conv2dOptions(in, out, 3).stride(stride).padding(1).bias(true));
+}
+
+// Turns autocast off for one scope (autocast state is thread-local) and
+// restores it. The output layers run in fp32 under bf16 autocast: bf16 keeps
+// 8 bits of mantissa, so an output near paper white would come in steps of
+// 1/256, and whether a pixel is "line" (gray < 0.99) would flip on rounding.
+class Fp32Scope {
+public:
+    Fp32Scope()
+        : m_cpu(at::autocast::is_cpu_enabled())
+        , m_gpu(at::autocast::is_enabled())
+    {
+        at::autocast::set_cpu_enabled(false);
+        at::autocast::set_enabled(false);
+    }
+    ~Fp32Scope()
+    {
+        at::autocast::set_cpu_enabled(m_cpu);
+        at::autocast::set_enabled(m_gpu);
+    }
+    Fp32Scope(const Fp32Scope &) = delete;
+    Fp32Scope &operator=(const Fp32Scope &) = delete;
+
+private:
+    bool m_cpu, m_gpu;
+};
+
+torch::Tensor convInFp32(torch::nn::Conv2d &conv, const torch::Tensor &in)
+{
+    const Fp32Scope fp32;
+    return conv->forward(in.to(conv->weight.scalar_type()));
 }
 
 torch::Tensor upsample2(const torch::Tensor &x)
@@ -109,7 +142,9 @@ NetOutput InbetweenNetImpl::forward(const torch::Tensor &first, const torch::Ten
     lowStates.reserve(kLastLowLayer - kFirstLowLayer + 2);
     lowStates.push_back(halfSize(full));
     for (int l = kFirstLowLayer; l <= kLastLowLayer; ++l) {
-        torch::Tensor y = activate(m_low[l - kFirstLowLayer]->forward(lowStates.back()), l == kLastLowLayer);
+        auto &conv = m_low[l - kFirstLowLayer];
+        torch::Tensor y = activate(l == kLastLowLayer ? convInFp32(conv, lowStates.back()) : conv->forward(lowStates.back()),
+                                   l == kLastLowLayer);
         if (lowStreamUpsamplesAfter(l))
             y = upsample2(y);
         lowStates.push_back(y);
@@ -120,7 +155,7 @@ NetOutput InbetweenNetImpl::forward(const torch::Tensor &first, const torch::Ten
         torch::Tensor in = x;
         if (l >= kFirstCrossLayer && l <= kLastCrossLayer)
             in = torch::cat({x, lowStates[l - kFirstLowLayer]}, 1);
-        x = activate(m_high[l]->forward(in), l == kLastHighLayer);
+        x = activate(l == kLastHighLayer ? convInFp32(m_high[l], in) : m_high[l]->forward(in), l == kLastHighLayer);
         if (highStreamUpsamplesAfter(l))
             x = upsample2(x);
     }

@@ -2,6 +2,7 @@
 #include "TestSupport.h"
 #include "net/InbetweenNet.h"
 #include "net/LayerTable.h"
+#include "training/Precision.h"
 
 #include <QtTest>
 
@@ -97,6 +98,40 @@ private Q_SLOTS:
         QCOMPARE(out.high.sizes().vec(), (std::vector<int64_t>{2, 3, 48, 80}));
         QCOMPARE(out.low.sizes().vec(), (std::vector<int64_t>{2, 3, 24, 40}));
         QVERIFY(out.high.min().item<float>() >= 0.f); // ReLU on the output, as in the paper
+    }
+
+    // Under bf16 autocast (how the app trains and generates in bf16) the
+    // output layers run in fp32: outputs come back as fp32 values off bf16's
+    // 1/256 grid near white, and within bf16's error of the fp32 forward.
+    void outputLayersStayFp32UnderAutocast()
+    {
+        NetworkConfig config;
+        config.shape.width = 0.125;
+        torch::manual_seed(3);
+        InbetweenNet net(config);
+        torch::NoGradGuard noGrad;
+        const torch::Tensor a = 0.9f + 0.1f * torch::rand({1, 3, 32, 48});
+        const torch::Tensor b = 0.9f + 0.1f * torch::rand({1, 3, 32, 48});
+        const NetOutput reference = net->forward(a, b);
+        NetOutput mixed;
+        {
+            PrecisionScope bf16(Precision::BFloat16, torch::kCPU);
+            mixed = net->forward(a, b);
+        }
+        QCOMPARE(mixed.high.scalar_type(), torch::kFloat);
+        QCOMPARE(mixed.low.scalar_type(), torch::kFloat);
+        // ReLU zeroes part of the output (zero is on every grid): look at the rest.
+        const torch::Tensor positive = mixed.high.gt(0);
+        QVERIFY(positive.sum().item<int64_t>() > 100);
+        const torch::Tensor onBf16Grid = mixed.high.to(torch::kBFloat16).to(torch::kFloat).eq(mixed.high).logical_and(positive);
+        QVERIFY(onBf16Grid.sum().item<int64_t>() < positive.sum().item<int64_t>() / 2);
+        const float scale = reference.high.abs().max().item<float>();
+        QVERIFY(scale > 0.f);
+        QVERIFY((mixed.high - reference.high).abs().max().item<float>() < 0.05f * scale);
+        // Autocast is still on for whatever runs after the network in that scope.
+        PrecisionScope bf16(Precision::BFloat16, torch::kCPU);
+        net->forward(a, b);
+        QVERIFY(at::autocast::is_cpu_enabled());
     }
 
     void widthMultiplierScalesHiddenOnly()
