@@ -3,6 +3,9 @@
 #include <QChart>
 #include <QChartView>
 #include <QComboBox>
+#include <QDir>
+#include <QFileDialog>
+#include <QFileInfo>
 #include <QFormLayout>
 #include <QHBoxLayout>
 #include <QLabel>
@@ -55,6 +58,10 @@ TrainingPanel::TrainingPanel(QWidget *parent) : QWidget(parent)
     m_presetInfo = new QLabel(this);
     m_presetInfo->setWordWrap(true);
     m_presetInfo->setForegroundRole(QPalette::PlaceholderText);
+    // A wrapped label's default policy lets a short dock squeeze it below
+    // its text (the last lines were cut off): it keeps its full height, and
+    // the loss plot and the preview give way instead.
+    m_presetInfo->setSizePolicy(QSizePolicy::Preferred, QSizePolicy::Minimum);
     m_device = new QComboBox(this);
     for (const QString &d : TrainingWorker::availableDevices()) {
         const QString label = d == QLatin1String("auto") ? tr("Automatic") : d == QLatin1String("cpu") ? tr("CPU") : tr("GPU (CUDA)");
@@ -77,6 +84,17 @@ TrainingPanel::TrainingPanel(QWidget *parent) : QWidget(parent)
     form->addRow(tr("Device"), m_device);
     form->addRow(tr("Time budget"), m_budget);
     form->addRow(tr("Iterations"), m_iterations);
+    // Item data: the model path; the last item opens a file dialog.
+    m_startFrom = new QComboBox(this);
+    m_startFrom->addItem(tr("Random weights"), QString());
+    m_startFrom->addItem(tr("Another cut's model…"), QStringLiteral("?"));
+    m_startFrom->setToolTip(tr("A new model can start from the model of another cut with the same preset, "
+                               "the previous cut of the same character for example, instead of random weights"));
+    connect(m_startFrom, &QComboBox::activated, this, [this](int index) {
+        if (m_startFrom->itemData(index).toString() == QLatin1String("?"))
+            chooseStartFromModel();
+    });
+    form->addRow(tr("Start from"), m_startFrom);
     layout->addLayout(form);
 
     auto *buttons = new QHBoxLayout;
@@ -210,6 +228,34 @@ void TrainingPanel::setResumableIteration(qint64 iteration)
     updateButtons();
 }
 
+QString TrainingPanel::startFromModel() const
+{
+    const QString path = m_startFrom->currentData().toString();
+    return path == QLatin1String("?") ? QString() : path;
+}
+
+void TrainingPanel::setStartFromModel(const QString &path)
+{
+    if (path.isEmpty()) {
+        m_startFrom->setCurrentIndex(0);
+        return;
+    }
+    int index = m_startFrom->findData(path);
+    if (index < 0) {
+        index = m_startFrom->count() - 1; // before "Another cut's model…"
+        m_startFrom->insertItem(index, QFileInfo(path).dir().dirName() + QLatin1Char('/') + QFileInfo(path).fileName(), path);
+        m_startFrom->setItemData(index, path, Qt::ToolTipRole);
+    }
+    m_startFrom->setCurrentIndex(index);
+}
+
+void TrainingPanel::chooseStartFromModel()
+{
+    const QString path = QFileDialog::getOpenFileName(this, tr("Start from another cut's model"), QString(),
+                                                      tr("Models (*.pt *.ibm);;All files (*)"));
+    setStartFromModel(path); // cancelled: back to random weights
+}
+
 void TrainingPanel::updateButtons()
 {
     const bool idle = m_state == State::Idle;
@@ -225,6 +271,7 @@ void TrainingPanel::updateButtons()
     m_device->setEnabled(editable);
     m_budget->setEnabled(editable);
     m_iterations->setEnabled(editable);
+    m_startFrom->setEnabled(editable && m_resumable <= 0);
     if (m_state == State::NoCut) {
         m_start->setEnabled(false);
         m_progress->setFormat(tr("Open a cut to train"));

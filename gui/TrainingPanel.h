@@ -40,6 +40,10 @@ public:
     // Total iterations to reach; 0 = no target.
     qint64 targetIterations() const;
     void setTargetIterations(qint64 iterations);
+    // The model file a new model starts from (another cut's), or empty for
+    // random weights. Only offered while the cut has no model of its own.
+    QString startFromModel() const;
+    void setStartFromModel(const QString &path);
 
     State state() const { return m_state; }
     void setState(State state);
@@ -75,6 +79,7 @@ private:
     void addPoint(double iteration, double loss, double smoothed);
     void updatePreviewLabel();
     void updateButtons();
+    void chooseStartFromModel();
 
     State m_state = State::NoCut;
     qint64 m_resumable = -1;
@@ -83,6 +88,7 @@ private:
     QComboBox *m_device = nullptr;
     QSpinBox *m_budget = nullptr;
     QSpinBox *m_iterations = nullptr;
+    QComboBox *m_startFrom = nullptr;
     QPushButton *m_start = nullptr;
     QPushButton *m_pause = nullptr;
     QPushButton *m_resume = nullptr;

@@ -78,6 +78,8 @@ bool TrainingWorker::start(const TrainingJob &job)
     request.drawings = job.drawings;
     request.checkpointPath = job.checkpointPath.toStdString();
     request.resume = job.resume && QFileInfo::exists(job.checkpointPath);
+    if (!request.resume)
+        request.startFrom = job.startFrom.toStdString();
     request.targetIterations = job.targetIterations;
     request.maxSeconds = job.maxSeconds;
     request.previewIntervalSeconds = job.previewIntervalSeconds;

@@ -841,6 +841,18 @@ Run &apos;inbetween COMMAND --help&apos; for the options of a command.</source>
         <source>%1 against %2: CD %3 against %4 (%5 %), PSNR %6 against %7 dB</source>
         <translation>%1 と %2 の比較: CD %3 対 %4（%5 %）、PSNR %6 対 %7 dB</translation>
     </message>
+    <message>
+        <source>Start a new model from the weights of FILE (another cut&apos;s model of the same preset) instead of random ones.</source>
+        <translation>新しいモデルをランダムな重みではなく FILE（同じプリセットの別カットのモデル）の重みから始めます。</translation>
+    </message>
+    <message>
+        <source>--start-from begins a new model; %1 exists and --resume continues it: pass one of the two</source>
+        <translation>--start-from は新しいモデルを始めます。%1 は既にあり、--resume はそれを続けます。どちらか一方を指定してください</translation>
+    </message>
+    <message>
+        <source>Start the model from the weights of FILE (a model of the same preset) instead of random ones.</source>
+        <translation>モデルをランダムな重みではなく FILE（同じプリセットのモデル）の重みから始めます。</translation>
+    </message>
 </context>
 <context>
     <name>Cut</name>
@@ -1553,6 +1565,34 @@ Run &apos;inbetween COMMAND --help&apos; for the options of a command.</source>
     <message>
         <source>%1, blended %2 % with the cross-fade</source>
         <translation>%1、クロスフェードと %2 % 混合</translation>
+    </message>
+    <message>
+        <source>width %1</source>
+        <translation>幅 %1</translation>
+    </message>
+    <message>
+        <source>, low-resolution stream ×%1</source>
+        <translation>、低解像度側 ×%1</translation>
+    </message>
+    <message>
+        <source>, output %1</source>
+        <translation>、出力 %1</translation>
+    </message>
+    <message>
+        <source>, correcting the first drawing</source>
+        <translation>、1 枚目の絵を補正</translation>
+    </message>
+    <message>
+        <source>, correcting the mean</source>
+        <translation>、平均を補正</translation>
+    </message>
+    <message>
+        <source>%1 holds a different network (%2) from the one this training uses (%3); start from a model trained with the same preset and drawing mode</source>
+        <translation>%1 のネットワーク（%2）はこの学習のもの（%3）と異なります。同じプリセットと描画モードで学習したモデルから始めてください</translation>
+    </message>
+    <message>
+        <source>Starting from the weights of %1</source>
+        <translation>%1 の重みから開始します</translation>
     </message>
 </context>
 <context>

@@ -31,6 +31,7 @@ int runTrain(const QStringList &arguments)
     const QCommandLineOption minutes(QStringLiteral("minutes"), TrainText::tr("Stop this run after M minutes."), QStringLiteral("M"));
     const QCommandLineOption iterations(QStringLiteral("iterations"), TrainText::tr("Train the model to N iterations in total."), QStringLiteral("N"));
     const QCommandLineOption resume(QStringLiteral("resume"), TrainText::tr("Continue the model file if it exists."));
+    const QCommandLineOption startFrom(QStringLiteral("start-from"), TrainText::tr("Start a new model from the weights of FILE (another cut's model of the same preset) instead of random ones."), QStringLiteral("FILE"));
     const QCommandLineOption overwrite(QStringLiteral("overwrite"), TrainText::tr("Start over even if the model file exists."));
     const QCommandLineOption device(QStringLiteral("device"), TrainText::tr("auto, cpu or cuda (default auto)."), QStringLiteral("D"), QStringLiteral("auto"));
     const QCommandLineOption mode(QStringLiteral("mode"), TrainText::tr("auto, scan (line drawings) or cel (painted); default auto."), QStringLiteral("MODE"), QStringLiteral("auto"));
@@ -39,7 +40,7 @@ int runTrain(const QStringList &arguments)
     const QCommandLineOption progress(QStringLiteral("progress"), TrainText::tr("auto, bar, lines, json or none."), QStringLiteral("STYLE"), QStringLiteral("auto"));
     const QCommandLineOption seed(QStringLiteral("seed"), TrainText::tr("Random seed."), QStringLiteral("N"));
     const QCommandLineOption checkpointMinutes(QStringLiteral("checkpoint-minutes"), TrainText::tr("Minutes between checkpoints."), QStringLiteral("M"));
-    parser.addOptions({model, preset, minutes, iterations, resume, overwrite, device, mode, precision, threads, progress, seed, checkpointMinutes});
+    parser.addOptions({model, preset, minutes, iterations, resume, startFrom, overwrite, device, mode, precision, threads, progress, seed, checkpointMinutes});
     if (auto code = parseOrExit(parser, arguments, TrainText::tr("Train the network on one cut's own drawings.")))
         return *code;
     if (parser.positionalArguments().size() != 1)
@@ -78,6 +79,10 @@ int runTrain(const QStringList &arguments)
         return usageError(TrainText::tr("%1 exists; pass --resume to continue it or --overwrite to start over")
                               .arg(parser.value(model)));
     request.resume = parser.isSet(resume) && exists;
+    if (request.resume && parser.isSet(startFrom))
+        return usageError(TrainText::tr("--start-from begins a new model; %1 exists and --resume continues it: pass one of the two")
+                              .arg(parser.value(model)));
+    request.startFrom = parser.value(startFrom).toStdString();
 
     auto cut = loadCut(parser.positionalArguments().front().toStdString());
     if (!cut.ok())

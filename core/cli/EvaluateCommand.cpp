@@ -43,6 +43,7 @@ struct ModelTrainingOptions {
     // Also generate with the trained weights in the other precision
     // (fp32 ↔ bf16), scored as a method of its own.
     bool otherPrecision = false;
+    std::filesystem::path startFrom; // TrainingRequest::startFrom
 };
 
 // Another name for an interpolator, so that one network generating in two
@@ -93,6 +94,7 @@ Result<TrainedModel> trainModelForEvaluation(const std::vector<cv::Mat> &cutDraw
     request.checkpointPath = folder.filePath(QStringLiteral("model.ibm")).toStdString();
     request.maxSeconds = options.maxSeconds;
     request.device = options.device;
+    request.startFrom = options.startFrom;
 
     TerminalProgress bar(options.progress);
     TrainingCallbacks callbacks;
@@ -256,7 +258,8 @@ int runEvaluate(const QStringList &arguments)
     const QCommandLineOption factor(QStringLiteral("factor"), EvalText::tr("2: hold out every second frame; 4: keep every fourth frame and hold out the 1/4, 1/2, 3/4 frames (default 2)."), QStringLiteral("F"), QStringLiteral("2"));
     const QCommandLineOption comparePrecision(QStringLiteral("compare-precision"), EvalText::tr("Also score the trained model generating in the other precision (fp32 and bf16)."));
     const QCommandLineOption baselinesOnly(QStringLiteral("baselines-only"), EvalText::tr("Score only the baselines (no training)."));
-    parser.addOptions({minutes, preset, device, threads, progress, json, factor, comparePrecision, baselinesOnly});
+    const QCommandLineOption startFrom(QStringLiteral("start-from"), EvalText::tr("Start the model from the weights of FILE (a model of the same preset) instead of random ones."), QStringLiteral("FILE"));
+    parser.addOptions({minutes, preset, device, threads, progress, json, factor, comparePrecision, baselinesOnly, startFrom});
     if (auto code = parseOrExit(parser, arguments, EvalText::tr("Hold-out evaluation: train on part of a real sequence, predict the frames left out, score the model and the baselines.")))
         return *code;
     if (parser.positionalArguments().size() != 1)
@@ -342,6 +345,7 @@ int runEvaluate(const QStringList &arguments)
         trainingOptions.maxSeconds = trainMinutes * 60.0;
         trainingOptions.progress = *style;
         trainingOptions.otherPrecision = parser.isSet(comparePrecision);
+        trainingOptions.startFrom = parser.value(startFrom).toStdString();
         printError(EvalText::tr("Training the model on the %1 cut drawings for %2 min (preset %3, %4 mode, %5)")
                        .arg(cut.count()).arg(trainMinutes).arg(presetName,
                             QString::fromLatin1(modeName(settings->mode)), QString::fromStdString(dev->str())));
@@ -466,6 +470,8 @@ int runEvaluate(const QStringList &arguments)
                 training[QStringLiteral("baseScore")] = model->baseScore;
             }
             training[QStringLiteral("device")] = QString::fromStdString(dev->str());
+            if (parser.isSet(startFrom))
+                training[QStringLiteral("start_from")] = parser.value(startFrom);
         }
         root[QStringLiteral("training")] = training;
         QJsonArray methodArray;

@@ -122,6 +122,42 @@ trainingImages(const std::shared_ptr<const std::vector<cv::Mat>> &drawings, cons
     }
     return {images, triplets};
 }
+
+QString describeNetwork(const NetworkConfig &n)
+{
+    QString text = TrainerText::tr("width %1").arg(n.shape.width, 0, 'g', 3);
+    if (n.shape.lowStreamWidth != 1.0)
+        text += TrainerText::tr(", low-resolution stream ×%1").arg(n.shape.lowStreamWidth, 0, 'g', 3);
+    text += TrainerText::tr(", output %1").arg(QString::fromLatin1(activationName(n.output)));
+    if (n.residual)
+        text += n.residualFromFirst ? TrainerText::tr(", correcting the first drawing") : TrainerText::tr(", correcting the mean");
+    return text;
+}
+
+// Loads the weights of the model file `path` into `net`, whose network the
+// new run's settings describe. The two networks must be the same: same
+// shape (every weight's size) and the same reading of the output (residual
+// or not, activation), or the weights would mean something else.
+Status copyWeightsFrom(const std::filesystem::path &path, const NetworkConfig &config, InbetweenNet &net)
+{
+    auto source = Checkpoint::read(path);
+    if (!source.ok())
+        return source.status();
+    const NetworkConfig &from = source->info().settings.network;
+    if (from.shape.width != config.shape.width || from.shape.lowStreamWidth != config.shape.lowStreamWidth ||
+        from.output != config.output || from.residual != config.residual || from.residualFromFirst != config.residualFromFirst)
+        return Status::badInput(toStd(TrainerText::tr("%1 holds a different network (%2) from the one this training uses (%3); "
+                                                      "start from a model trained with the same preset and drawing mode")
+                                          .arg(displayPath(path), describeNetwork(from), describeNetwork(config))));
+    auto restored = source->restoreModel(torch::kCPU);
+    if (!restored.ok())
+        return restored.status();
+    torch::NoGradGuard noGrad;
+    const auto weights = (*restored)->named_parameters();
+    for (auto &p : net->named_parameters())
+        p.value().copy_(weights[p.key()]);
+    return Status::success();
+}
 } // namespace
 
 TripletSplit splitForRefinementCheck(const std::vector<Triplet> &triplets)
@@ -257,6 +293,11 @@ Status runTraining(const TrainingRequest &request, TrainingControl &control, con
             if (!restored.ok())
                 return restored.status();
             net = *restored;
+        } else if (!request.startFrom.empty()) {
+            Status started = copyWeightsFrom(request.startFrom, settings.network, net);
+            if (!started.ok())
+                return started;
+            note(TrainerText::tr("Starting from the weights of %1").arg(displayPath(request.startFrom)));
         }
         net->to(request.device);
         net->train();

@@ -41,6 +41,11 @@ struct TrainingRequest {
     TrainingSettings settings;
     std::filesystem::path checkpointPath;
     bool resume = false;
+    // A new model (not a resumed one) starts from the weights of this model
+    // file instead of a random initialisation: another cut's model with the
+    // same network, e.g. the previous cut of the same character. Iterations,
+    // optimizer state and the cut's motion start afresh. Empty: random.
+    std::filesystem::path startFrom;
     int64_t targetIterations = 0; // total for the model; 0 = no limit
     double maxSeconds = 0;        // this run's wall time; 0 = no limit
     torch::Device device = torch::kCPU;

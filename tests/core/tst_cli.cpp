@@ -70,6 +70,24 @@ private Q_SLOTS:
         QVERIFY2(r.exitCode == 0, qPrintable(r.err));
         QVERIFY2(r.out.contains(QStringLiteral("\"iteration\":8")), qPrintable(r.out));
 
+        // A new model may start from this one's weights; resuming and
+        // starting from another model at once is refused, and so is a model
+        // of another network (the quick preset's plain output).
+        const QString next = dir.filePath(QStringLiteral("next.ibm"));
+        r = test::runCli({QStringLiteral("train"), cut, QStringLiteral("--model"), model, QStringLiteral("--iterations"), QStringLiteral("9"),
+                          QStringLiteral("--resume"), QStringLiteral("--start-from"), next});
+        QCOMPARE(r.exitCode, 2);
+        r = test::runCli({QStringLiteral("train"), cut, QStringLiteral("--model"), next, QStringLiteral("--iterations"), QStringLiteral("2"),
+                          QStringLiteral("--start-from"), model});
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+        QVERIFY2(r.err.contains(QStringLiteral("Starting from the weights of")) && r.err.contains(QStringLiteral("model.ibm")), qPrintable(r.err));
+        const QString other = dir.filePath(QStringLiteral("other.ibm"));
+        r = test::runCli({QStringLiteral("train"), cut, QStringLiteral("--model"), other, QStringLiteral("--iterations"), QStringLiteral("2"),
+                          QStringLiteral("--preset"), QStringLiteral("quick"), QStringLiteral("--start-from"), model});
+        QCOMPARE(r.exitCode, 3);
+        QVERIFY2(r.err.contains(QStringLiteral("model.ibm")) && r.err.contains(QStringLiteral("different network")), qPrintable(r.err));
+        QVERIFY(!QFile::exists(other));
+
         const QString out = dir.filePath(QStringLiteral("out"));
         r = test::runCli({QStringLiteral("generate"), cut, QStringLiteral("--model"), model, QStringLiteral("--out"), out});
         QVERIFY2(r.exitCode == 0, qPrintable(r.err));

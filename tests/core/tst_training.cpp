@@ -183,6 +183,71 @@ private Q_SLOTS:
         QCOMPARE(Checkpoint::read(model)->info().iteration, int64_t(2)); // untouched
     }
 
+    // A new model can start from another cut's weights: they arrive
+    // unchanged (learning rate 0 for the one step taken), while the
+    // iteration count and the optimizer start from zero, and the other cut
+    // may have another image size.
+    void startFromAnotherModel()
+    {
+        QTemporaryDir dir;
+        const fs::path previous = dir.filePath(QStringLiteral("previous.ibm")).toStdString();
+        TrainingControl control;
+        QVERIFY(runTraining(tinyRequest(previous, 20), control, {}).ok());
+
+        const fs::path next = dir.filePath(QStringLiteral("next.ibm")).toStdString();
+        TrainingRequest r = tinyRequest(next, 1);
+        r.drawings = std::make_shared<const std::vector<cv::Mat>>(test::movingDisc({64, 48}, 5, 3, 7));
+        r.settings.learningRate = 0;
+        r.startFrom = previous;
+        std::vector<std::string> notes;
+        TrainingCallbacks cb;
+        cb.onNote = [&](const std::string &n) { notes.push_back(n); };
+        const Status s = runTraining(r, control, cb);
+        QVERIFY2(s.ok(), s.message.c_str());
+        QVERIFY(std::any_of(notes.begin(), notes.end(), [](const std::string &n) { return n.find("previous.ibm") != std::string::npos; }));
+
+        auto from = Checkpoint::read(previous)->restoreModel(torch::kCPU);
+        auto started = Checkpoint::read(next);
+        QCOMPARE(started->info().iteration, int64_t(1));
+        QCOMPARE(started->info().imageWidth, 64);
+        auto to = started->restoreModel(torch::kCPU);
+        const auto a = (*from)->named_parameters();
+        const auto b = (*to)->named_parameters();
+        QCOMPARE(a.size(), b.size());
+        for (const auto &p : a)
+            QVERIFY2(torch::equal(p.value(), b[p.key()]), p.key().c_str());
+        // A random start differs: the copy is not what a seed gives anyway.
+        InbetweenNet fresh(r.settings.network);
+        QVERIFY(!torch::equal(fresh->named_parameters()["high5.weight"], a["high5.weight"]));
+        QCOMPARE(optimizerState(next).at("step0").item<double>(), 1.0);
+    }
+
+    void startFromRefusesAnotherNetwork()
+    {
+        QTemporaryDir dir;
+        const fs::path wide = dir.filePath(QStringLiteral("wide.ibm")).toStdString();
+        TrainingControl control;
+        TrainingRequest first = tinyRequest(wide, 2);
+        first.settings.network.shape.width = 0.25;
+        QVERIFY(runTraining(first, control, {}).ok());
+
+        const fs::path next = dir.filePath(QStringLiteral("next.ibm")).toStdString();
+        TrainingRequest r = tinyRequest(next, 2);
+        r.startFrom = wide;
+        Status s = runTraining(r, control, {});
+        QCOMPARE(s.code, StatusCode::BadInput);
+        QVERIFY2(s.message.find("wide.ibm") != std::string::npos && s.message.find("width 0.25") != std::string::npos &&
+                     s.message.find("width 0.125") != std::string::npos,
+                 s.message.c_str());
+        QVERIFY(!fs::exists(next));
+
+        r.startFrom = dir.filePath(QStringLiteral("missing.ibm")).toStdString();
+        s = runTraining(r, control, {});
+        QVERIFY(!s.ok());
+        QVERIFY2(s.message.find("missing.ibm") != std::string::npos, s.message.c_str());
+        QVERIFY(!fs::exists(next));
+    }
+
     // The refinement check keeps the network only where it beats its base.
     // Cels (squared error): the target is grey 0.5, both aligned drawings
     // white, so the base (their mean) is off by 0.5 everywhere (MSE 0.25);
