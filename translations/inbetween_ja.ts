@@ -2599,6 +2599,30 @@ Run &apos;inbetween COMMAND --help&apos; for the options of a command.</source>
         <source>Prediction at iteration %1 (drawings 1 and 3 → 2)</source>
         <translation>反復 %1 での予測（1 枚目と 3 枚目 → 2 枚目）</translation>
     </message>
+    <message>
+        <source>Random weights</source>
+        <translation>ランダムな重み</translation>
+    </message>
+    <message>
+        <source>Another cut&apos;s model…</source>
+        <translation>別カットのモデル…</translation>
+    </message>
+    <message>
+        <source>A new model can start from the model of another cut with the same preset, the previous cut of the same character for example, instead of random weights</source>
+        <translation>新しいモデルを、ランダムな重みではなく同じプリセットの別カット（たとえば同じキャラクターの前のカット）のモデルから始められます</translation>
+    </message>
+    <message>
+        <source>Start from</source>
+        <translation>開始元</translation>
+    </message>
+    <message>
+        <source>Start from another cut&apos;s model</source>
+        <translation>別カットのモデルから開始</translation>
+    </message>
+    <message>
+        <source>Models (*.pt *.ibm);;All files (*)</source>
+        <translation>モデル (*.pt *.ibm);;すべてのファイル (*)</translation>
+    </message>
 </context>
 <context>
     <name>ib::TrainingWorker</name>
