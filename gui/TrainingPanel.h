@@ -64,6 +64,7 @@ public:
     QPushButton *pauseButton() const { return m_pause; }
     QPushButton *resumeButton() const { return m_resume; }
     QPushButton *stopButton() const { return m_stop; }
+    QComboBox *startFromBox() const { return m_startFrom; }
 
 Q_SIGNALS:
     void startRequested();

@@ -13,8 +13,10 @@
 #include "TrainingWorker.h"
 
 #include "timing/Xdts.h"
+#include "training/Trainer.h"
 
 #include <QAction>
+#include <QComboBox>
 #include <QMenu>
 #include <QMessageBox>
 #include <QMimeData>
@@ -373,6 +375,54 @@ private Q_SLOTS:
         QCOMPARE(again.trainingPanel()->startButton()->text(), QStringLiteral("Continue"));
         QVERIFY(again.trainingPanel()->plottedPoints() >= 0);
         QVERIFY(QFileInfo::exists(again.session().projectFile));
+    }
+
+    // "Start from" hands another cut's model to the trainer for a new model
+    // only: a model of another network (quick, for an aligned run) comes
+    // back as a failure naming it, and a cut with a model of its own offers
+    // no choice.
+    void startsFromAnotherCutsModel()
+    {
+        const QString other = m_dir.filePath(QStringLiteral("other-quick.ibm"));
+        TrainingRequest r;
+        r.drawings = std::make_shared<const std::vector<cv::Mat>>(test::movingDisc(cv::Size(64, 64), 4, 6.0, 6));
+        r.settings = *presetSettings("quick");
+        r.checkpointPath = other.toStdString();
+        r.targetIterations = 1;
+        TrainingControl control;
+        QVERIFY(runTraining(r, control, {}).ok());
+
+        const QString cut = m_dir.filePath(QStringLiteral("c003"));
+        test::writeCut(cut.toStdString(), test::movingDisc(cv::Size(64, 64), 5, 4.0, 6));
+        MainWindow w(testOptions());
+        QVERIFY(showActive(w));
+        QVERIFY(openAndWait(w, cut));
+        TrainingPanel *panel = w.trainingPanel();
+        QVERIFY(panel->startFromBox()->isEnabled());
+        QVERIFY(panel->startFromModel().isEmpty()); // random weights unless asked
+        panel->setPreset(QStringLiteral("aligned"));
+        panel->setDevice(QStringLiteral("cpu"));
+        panel->setBudgetMinutes(0);
+        panel->setTargetIterations(2);
+        panel->setStartFromModel(other);
+        QCOMPARE(panel->startFromModel(), other);
+        QSignalSpy finished(&w, &MainWindow::trainingFinished);
+        QTest::mouseClick(panel->startButton(), Qt::LeftButton);
+        QVERIFY(finished.wait(300000));
+        auto outcome = finished.takeFirst().first().value<TrainingOutcome>();
+        QCOMPARE(outcome.kind, TrainingOutcome::Kind::Failed);
+        QVERIFY2(outcome.message.contains(QStringLiteral("other-quick.ibm")) && outcome.message.contains(QStringLiteral("different network")),
+                 qPrintable(outcome.message));
+        QVERIFY(!QFileInfo::exists(w.session().checkpointPath));
+
+        // Random weights train; then the cut has its own model to continue.
+        panel->setStartFromModel(QString());
+        QTest::mouseClick(panel->startButton(), Qt::LeftButton);
+        QVERIFY(finished.wait(300000));
+        outcome = finished.takeFirst().first().value<TrainingOutcome>();
+        QVERIFY2(outcome.kind == TrainingOutcome::Kind::Finished, qPrintable(outcome.message));
+        QVERIFY(QFileInfo::exists(w.session().checkpointPath));
+        QVERIFY(!panel->startFromBox()->isEnabled());
     }
 
     void closingDuringTrainingAsks()
