@@ -49,17 +49,20 @@ def splat_sel(a,b,sigmas=(0,2,4,8),df=True,k=0.5,ret_flow=False):
     if ret_flow: return F
     return splat(a,F,k)
 def union(p,q): return np.minimum(p,q)
-def splat2(im,f,k):
-    H,W=f.shape[:2]; ink=1-im
-    y,x=np.nonzero(gray(ink)>0.004)
-    fx=x+k*f[y,x,0]; fy=y+k*f[y,x,1]
-    out=np.zeros_like(im)
+def splat_footprint(shape,fx,fy,ink,thr=0.2):
+    # ink (N×3) lands at (fx, fy) on the 2×2 pixels whose bilinear weight
+    # exceeds thr, max at each destination; returns the drawing (1 − ink).
+    H,W=shape[:2]; out=np.zeros(shape,np.float32)
     x0=np.floor(fx).astype(int); y0=np.floor(fy).astype(int)
     for dx in (0,1):
         for dy in (0,1):
             tx=x0+dx; ty=y0+dy
             w=(1-np.abs(fx-tx))*(1-np.abs(fy-ty))
-            ok=(tx>=0)&(tx<W)&(ty>=0)&(ty<H)&(w>0.2)
+            ok=(tx>=0)&(tx<W)&(ty>=0)&(ty<H)&(w>thr)
             for c in range(3):
-                np.maximum.at(out[...,c],(ty[ok],tx[ok]),ink[y[ok],x[ok],c])
+                np.maximum.at(out[...,c],(ty[ok],tx[ok]),ink[ok,c])
     return 1-out
+def splat2(im,f,k):
+    ink=1-im
+    y,x=np.nonzero(gray(ink)>0.004)
+    return splat_footprint(im.shape,x+k*f[y,x,0],y+k*f[y,x,1],ink[y,x])

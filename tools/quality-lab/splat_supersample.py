@@ -11,17 +11,7 @@ def splat_ss(im,f,k,n=2,thr=0.2):
     fu=cv2.remap(f,X,Y,cv2.INTER_LINEAR,borderMode=cv2.BORDER_REPLICATE)
     ink=1-imu
     yy,xx=np.nonzero(gray(ink)>0.004)
-    fx=X[yy,xx]+k*fu[yy,xx,0]; fy=Y[yy,xx]+k*fu[yy,xx,1]
-    out=np.zeros_like(im)
-    x0=np.floor(fx).astype(int); y0=np.floor(fy).astype(int)
-    for dx in (0,1):
-        for dy in (0,1):
-            tx=x0+dx; ty=y0+dy
-            w=(1-np.abs(fx-tx))*(1-np.abs(fy-ty))
-            ok=(tx>=0)&(tx<W)&(ty>=0)&(ty<H)&(w>thr)
-            for c in range(3):
-                np.maximum.at(out[...,c],(ty[ok],tx[ok]),ink[yy[ok],xx[ok],c])
-    return 1-out
+    return splat_footprint(im.shape,X[yy,xx]+k*fu[yy,xx,0],Y[yy,xx]+k*fu[yy,xx,1],ink[yy,xx],thr)
 V={'splat2':lambda a,f: splat2(a,f,0.5),'ss2':lambda a,f: splat_ss(a,f,0.5,2),'ss2_t35':lambda a,f: splat_ss(a,f,0.5,2,0.35),'ss1_t35':lambda a,f: splat_ss(a,f,0.5,1,0.35)}
 res={k:[] for k in V}
 for s,(kind,frac) in PICK.items():
