@@ -38,6 +38,8 @@
 #include <QMimeData>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QScrollArea>
+#include <QScrollBar>
 #include <QSettings>
 #include <QSpinBox>
 #include <QStatusBar>
@@ -211,6 +213,13 @@ LoadedCut loadCutJob(const QString &folder, const QStringList &files, bool isSam
     return out;
 }
 
+// The training dock's status, then what generation will make of the model
+// (whether the network's correction is used), on its own line.
+QString withCorrectionUse(const QString &status, const QString &correctionUse)
+{
+    return correctionUse.isEmpty() ? status : status + QLatin1Char('\n') + correctionUse;
+}
+
 } // namespace
 
 MainWindow::MainWindow(const StudioOptions &options, QWidget *parent) : QMainWindow(parent), m_options(options)
@@ -300,11 +309,11 @@ MainWindow::MainWindow(const StudioOptions &options, QWidget *parent) : QMainWin
     });
     connect(m_export, &ExportWorker::finished, this, &MainWindow::onExportFinished);
 
-    bool restored = false;
+    bool restored = false, stateRestored = false;
     if (m_options.useSettings) {
         QSettings settings;
         restored = restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray());
-        restoreState(settings.value(QStringLiteral("window/state")).toByteArray());
+        stateRestored = restoreState(settings.value(QStringLiteral("window/state")).toByteArray());
         m_onion = onionFromJson(settings.value(QStringLiteral("view/onion")).toJsonObject(), m_onion);
         if (settings.value(QStringLiteral("view/background")).toString() == QLatin1String("checkerboard"))
             m_background = Viewer::Background::Checkerboard;
@@ -314,6 +323,10 @@ MainWindow::MainWindow(const StudioOptions &options, QWidget *parent) : QMainWin
     }
     if (!restored)
         resize(1400, 900);
+    // First start: the onion skin's few rows get their own height and the
+    // training dock the rest (an even split cut the loss plot short).
+    if (!stateRestored)
+        resizeDocks({m_onionDock}, {m_onionPanel->sizeHint().height()}, Qt::Vertical);
     m_onionPanel->setOptions(m_onion);
     m_viewer->setBackground(m_background, m_paper);
     action(QStringLiteral("onion"))->setChecked(m_onion.enabled);
@@ -355,7 +368,17 @@ void MainWindow::createDocks()
     m_trainingPanel = new TrainingPanel(this);
     m_trainingDock = new QDockWidget(tr("Training"), this);
     m_trainingDock->setObjectName(QStringLiteral("TrainingDock"));
-    m_trainingDock->setWidget(m_trainingPanel);
+    // In a scroll area: a dock shorter than the panel's wrapped texts (the
+    // preset's description, a two-line status) scrolls instead of squeezing
+    // them until lines are cut off. QScrollArea sizes the panel by its
+    // height for the dock's width.
+    auto *trainingScroll = new QScrollArea(this);
+    trainingScroll->setWidgetResizable(true);
+    trainingScroll->setFrameShape(QFrame::NoFrame);
+    trainingScroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    trainingScroll->setWidget(m_trainingPanel);
+    trainingScroll->setMinimumWidth(m_trainingPanel->minimumSizeHint().width() + trainingScroll->verticalScrollBar()->sizeHint().width());
+    m_trainingDock->setWidget(trainingScroll);
     addDockWidget(Qt::RightDockWidgetArea, m_trainingDock);
 
     m_onionPanel = new OnionSkinPanel(this);
@@ -675,7 +698,8 @@ void MainWindow::applyLoaded(LoadedCut loaded)
         m_trainingPanel->setLossHistory(loaded.checkpoint.lossHistory);
         if (!loaded.checkpoint.preset.isEmpty())
             m_trainingPanel->setPreset(loaded.checkpoint.preset);
-        m_trainingPanel->showStatus(tr("A saved model (iteration %1) can be continued or used to generate").arg(loaded.checkpoint.iteration));
+        m_trainingPanel->showStatus(withCorrectionUse(tr("A saved model (iteration %1) can be continued or used to generate").arg(loaded.checkpoint.iteration),
+                                                      loaded.checkpoint.correctionUse));
     } else {
         m_trainingPanel->setResumableIteration(-1);
         if (!loaded.checkpoint.error.isEmpty() && QFileInfo::exists(m_session.checkpointPath))
@@ -1305,12 +1329,16 @@ void MainWindow::onTrainingFinished(const TrainingOutcome &outcome)
     const bool saved = QFileInfo::exists(m_session.checkpointPath);
     if (saved)
         m_trainingPanel->setResumableIteration(outcome.iteration);
+    // The saved model says whether its correction passed the check; read
+    // once per run, not per checkpoint (the file holds the optimizer too).
+    const QString correctionUse = saved ? TrainingWorker::readCheckpoint(m_session.checkpointPath).correctionUse : QString();
     switch (outcome.kind) {
     case TrainingOutcome::Kind::Finished:
-        m_trainingPanel->showStatus(tr("Training finished at iteration %1; the model is saved").arg(outcome.iteration));
+        m_trainingPanel->showStatus(withCorrectionUse(tr("Training finished at iteration %1; the model is saved").arg(outcome.iteration), correctionUse));
         break;
     case TrainingOutcome::Kind::Stopped:
-        m_trainingPanel->showStatus(tr("Training stopped at iteration %1; the model is saved (Continue picks it up)").arg(outcome.iteration));
+        m_trainingPanel->showStatus(withCorrectionUse(tr("Training stopped at iteration %1; the model is saved (Continue picks it up)").arg(outcome.iteration),
+                                                      correctionUse));
         break;
     case TrainingOutcome::Kind::Failed:
         m_trainingPanel->showStatus(outcome.message, true);

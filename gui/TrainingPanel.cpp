@@ -17,6 +17,7 @@
 #include <QValueAxis>
 #include <QVBoxLayout>
 
+#include <algorithm>
 #include <cmath>
 
 namespace ib {
@@ -58,9 +59,9 @@ TrainingPanel::TrainingPanel(QWidget *parent) : QWidget(parent)
     m_presetInfo = new QLabel(this);
     m_presetInfo->setWordWrap(true);
     m_presetInfo->setForegroundRole(QPalette::PlaceholderText);
-    // A wrapped label's default policy lets a short dock squeeze it below
-    // its text (the last lines were cut off): it keeps its full height, and
-    // the loss plot and the preview give way instead.
+    // Below the form, not in it: QFormLayout squeezed the wrapped text to
+    // two lines in a short dock, a box layout gives it its height for the
+    // dock's width. It keeps that height; the plot and the preview give way.
     m_presetInfo->setSizePolicy(QSizePolicy::Preferred, QSizePolicy::Minimum);
     m_device = new QComboBox(this);
     for (const QString &d : TrainingWorker::availableDevices()) {
@@ -80,7 +81,9 @@ TrainingPanel::TrainingPanel(QWidget *parent) : QWidget(parent)
     m_iterations->setSpecialValueText(tr("no target"));
     m_iterations->setToolTip(tr("Stop when the model has been trained this many iterations in total"));
     form->addRow(tr("Preset"), m_preset);
-    form->addRow(QString(), m_presetInfo);
+    layout->addLayout(form);
+    layout->addWidget(m_presetInfo);
+    form = new QFormLayout;
     form->addRow(tr("Device"), m_device);
     form->addRow(tr("Time budget"), m_budget);
     form->addRow(tr("Iterations"), m_iterations);
@@ -96,6 +99,15 @@ TrainingPanel::TrainingPanel(QWidget *parent) : QWidget(parent)
     });
     form->addRow(tr("Start from"), m_startFrom);
     layout->addLayout(form);
+    // The two forms' fields start at the same x.
+    int labelWidth = 0;
+    const QList<QLabel *> rowLabels = findChildren<QLabel *>(QString(), Qt::FindDirectChildrenOnly);
+    for (QLabel *label : rowLabels)
+        if (label != m_presetInfo)
+            labelWidth = std::max(labelWidth, label->sizeHint().width());
+    for (QLabel *label : rowLabels)
+        if (label != m_presetInfo)
+            label->setMinimumWidth(labelWidth);
 
     auto *buttons = new QHBoxLayout;
     m_start = new QPushButton(tr("Start"), this);
@@ -127,9 +139,11 @@ TrainingPanel::TrainingPanel(QWidget *parent) : QWidget(parent)
     layout->addWidget(m_status);
 
     // Loss plot: raw loss faint, smoothed loss strong, log scale.
+    // No legend: it took a third of the dock's plot height, and Qt Charts
+    // replaces axis labels that lack vertical room by "…". The tooltip says
+    // which line is which.
     auto *chart = new QChart;
-    chart->legend()->setVisible(true);
-    chart->legend()->setAlignment(Qt::AlignBottom);
+    chart->legend()->setVisible(false);
     chart->setMargins(QMargins(2, 2, 2, 2));
     chart->setBackgroundRoundness(0);
     m_loss = new QLineSeries(chart);
@@ -159,7 +173,14 @@ TrainingPanel::TrainingPanel(QWidget *parent) : QWidget(parent)
         s->attachAxis(m_xAxis);
         s->attachAxis(m_yAxis);
     }
+    QFont axisFont = chart->font();
+    axisFont.setPointSizeF(axisFont.pointSizeF() * 0.85);
+    for (QAbstractAxis *axis : {static_cast<QAbstractAxis *>(m_xAxis), static_cast<QAbstractAxis *>(m_yAxis)}) {
+        axis->setLabelsFont(axisFont);
+        axis->setTitleFont(axisFont);
+    }
     m_chartView = new QChartView(chart, this);
+    m_chartView->setToolTip(tr("Training loss per iteration (faint) and its moving average (strong), log scale"));
     m_chartView->setRenderHint(QPainter::Antialiasing);
     m_chartView->setMinimumHeight(170);
     layout->addWidget(m_chartView, 2);
@@ -177,6 +198,7 @@ TrainingPanel::TrainingPanel(QWidget *parent) : QWidget(parent)
 
     auto presetChanged = [this] {
         m_presetInfo->setText(TrainingWorker::presetDescription(preset()));
+        fitWrappedText();
         Q_EMIT settingsChanged();
     };
     connect(m_preset, &QComboBox::currentIndexChanged, this, presetChanged);
@@ -365,12 +387,27 @@ void TrainingPanel::updatePreviewLabel()
 void TrainingPanel::resizeEvent(QResizeEvent *event)
 {
     QWidget::resizeEvent(event);
+    fitWrappedText();
     updatePreviewLabel();
+}
+
+void TrainingPanel::fitWrappedText()
+{
+    // A word-wrapped label's minimum height is worked out for a width of
+    // its own choosing, so a narrow dock's layout (and the scroll area
+    // around it) counted fewer lines than it shows and squeezed the plot
+    // and the preview over each other. The lines at the real width count.
+    for (QLabel *label : {m_presetInfo, m_status}) {
+        const int height = label->text().isEmpty() ? 0 : label->heightForWidth(label->width());
+        if (height != label->minimumHeight())
+            label->setMinimumHeight(std::max(0, height));
+    }
 }
 
 void TrainingPanel::showStatus(const QString &text, bool error)
 {
     m_status->setText(text);
+    fitWrappedText();
     QPalette pal = palette();
     if (error)
         pal.setColor(QPalette::WindowText, QColor(190, 20, 20));

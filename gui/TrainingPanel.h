@@ -79,6 +79,7 @@ protected:
 private:
     void addPoint(double iteration, double loss, double smoothed);
     void updatePreviewLabel();
+    void fitWrappedText();
     void updateButtons();
     void chooseStartFromModel();
 

@@ -183,6 +183,7 @@ CheckpointSummary TrainingWorker::readCheckpoint(const QString &path)
         s.imageWidth = info.imageWidth;
         s.imageHeight = info.imageHeight;
         s.lossHistory = QVector<float>(info.lossHistory.begin(), info.lossHistory.end());
+        s.correctionUse = QString::fromStdString(describeCorrectionUse(info));
     } catch (const std::exception &e) {
         s.error = QString::fromLocal8Bit(e.what());
     }

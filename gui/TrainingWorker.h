@@ -81,6 +81,7 @@ struct CheckpointSummary {
     int imageWidth = 0;
     int imageHeight = 0;
     QVector<float> lossHistory; // one value per 10 iterations
+    QString correctionUse;      // describeCorrectionUse: whether generation uses the network's correction; empty for the paper's presets
 };
 
 class TrainingWorker : public QObject {

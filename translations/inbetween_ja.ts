@@ -62,6 +62,24 @@
         <source>%1: the optimizer state is damaged</source>
         <translation>%1: オプティマイザーの状態が壊れています</translation>
     </message>
+    <message>
+        <source>The network&apos;s correction is not used: the cut is too short to check it on drawings held out of training. Inbetweens come from the drawings moved along the motion.</source>
+        <translation>ネットワークの補正は使いません。カットが短く、学習から外した絵で補正を確かめられないためです。中割りは、動きに沿って移動した絵から作ります。</translation>
+    </message>
+    <message numerus="yes">
+        <source>%1 against %2 for the drawings moved along the motion, on %n held-out inbetween(s)</source>
+        <translation>
+            <numerusform>学習から外した中割り %n 枚でのスコアは %1（動きに沿って移動しただけの絵は %2）</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>The network&apos;s correction is used: it scored %1 (lower is better).</source>
+        <translation>ネットワークの補正を使います。%1 でした（低いほど良い）。</translation>
+    </message>
+    <message>
+        <source>The network&apos;s correction is not used: it scored %1 (lower is better). Inbetweens come from the drawings moved along the motion.</source>
+        <translation>ネットワークの補正は使いません。%1 でした（低いほど良い）。中割りは、動きに沿って移動した絵から作ります。</translation>
+    </message>
 </context>
 <context>
     <name>Cli</name>
@@ -692,22 +710,6 @@ Run &apos;inbetween farm COMMAND --help&apos; for the options of a command.</sou
     <message>
         <source>--checkpoint-minutes needs a number of minutes from %1 (one second) up</source>
         <translation>--checkpoint-minutes には %1 分（1 秒）以上の数値を指定してください</translation>
-    </message>
-    <message>
-        <source>; the network&apos;s correction is not used: the cut is too short to check it on triplets held out of training</source>
-        <translation>。ネットワークの補正は使いません：カットが短く、学習から外した三つ組で確認できないため</translation>
-    </message>
-    <message numerus="yes">
-        <source>; the network&apos;s correction is used (%1 against %2 for the aligned drawings on %n held-out triplet(s))</source>
-        <translation>
-            <numerusform>。ネットワークの補正を使います（学習から外した %n 組の三つ組で %1、位置合わせした絵は %2）</numerusform>
-        </translation>
-    </message>
-    <message numerus="yes">
-        <source>; the network&apos;s correction is not used: it scored %1 against %2 for the aligned drawings on %n held-out triplet(s)</source>
-        <translation>
-            <numerusform>。ネットワークの補正は使いません：学習から外した %n 組の三つ組で %1、位置合わせした絵は %2 でした</numerusform>
-        </translation>
     </message>
     <message>
         <source>Usage: inbetween COMMAND [OPTIONS]
@@ -2622,6 +2624,10 @@ Run &apos;inbetween COMMAND --help&apos; for the options of a command.</source>
     <message>
         <source>Models (*.pt *.ibm);;All files (*)</source>
         <translation>モデル (*.pt *.ibm);;すべてのファイル (*)</translation>
+    </message>
+    <message>
+        <source>Training loss per iteration (faint) and its moving average (strong), log scale</source>
+        <translation>反復ごとの学習損失（薄い線）とその移動平均（濃い線）、対数目盛</translation>
     </message>
 </context>
 <context>

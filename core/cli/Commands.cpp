@@ -159,8 +159,16 @@ int runTrain(const QStringList &arguments)
                        .arg(QString::fromStdString(status.message), parser.value(model)));
         return exitCodeFor(StatusCode::Cancelled);
     }
-    if (status.ok())
+    if (status.ok()) {
         printError(TrainText::tr("Model saved to %1").arg(parser.value(model)));
+        // Say what generation will make of it: with the aligned presets the
+        // network may have been trained and still not be used.
+        if (auto saved = Checkpoint::read(parser.value(model).toStdString()); saved.ok()) {
+            const std::string use = describeCorrectionUse(saved->info());
+            if (!use.empty())
+                printError(QString::fromStdString(use));
+        }
+    }
     return report(status);
 }
 

@@ -159,16 +159,7 @@ Result<TrainedModel> trainModelForEvaluation(const std::vector<cv::Mat> &cutDraw
         model.refinementScore = info.refinementScore;
         model.baseScore = info.baseScore;
         model.refinementTriplets = info.refinementTriplets;
-        if (info.refinementTriplets == 0)
-            model.description += EvalText::tr("; the network's correction is not used: the cut is too short to check it on triplets held out of training");
-        else
-            model.description += info.refinementAccepted
-                ? EvalText::tr("; the network's correction is used (%1 against %2 for the aligned drawings on %n held-out triplet(s))", nullptr,
-                               info.refinementTriplets)
-                      .arg(info.refinementScore, 0, 'g', 4).arg(info.baseScore, 0, 'g', 4)
-                : EvalText::tr("; the network's correction is not used: it scored %1 against %2 for the aligned drawings on %n held-out triplet(s)",
-                               nullptr, info.refinementTriplets)
-                      .arg(info.refinementScore, 0, 'g', 4).arg(info.baseScore, 0, 'g', 4);
+        model.description += QStringLiteral(". ") + QString::fromStdString(describeCorrectionUse(info));
     }
     return model;
 }

@@ -167,4 +167,28 @@ Status Checkpoint::restoreOptimizer(torch::optim::Optimizer &optimizer) const
     return Status::success();
 }
 
+namespace {
+// QString, not std::string, in the signature: lupdate takes a function
+// whose return type names std:: for a member of std and loses the
+// translation context.
+QString correctionUseText(const CheckpointInfo &info)
+{
+    if (!(info.settings.alignInputs && info.settings.network.residual))
+        return QString();
+    if (info.refinementTriplets == 0)
+        return CheckpointText::tr("The network's correction is not used: the cut is too short to check it on drawings "
+                                  "held out of training. Inbetweens come from the drawings moved along the motion.");
+    const QString scores = CheckpointText::tr("%1 against %2 for the drawings moved along the motion, on %n held-out inbetween(s)",
+                                              nullptr, info.refinementTriplets)
+                               .arg(info.refinementScore, 0, 'g', 4)
+                               .arg(info.baseScore, 0, 'g', 4);
+    return info.refinementAccepted
+               ? CheckpointText::tr("The network's correction is used: it scored %1 (lower is better).").arg(scores)
+               : CheckpointText::tr("The network's correction is not used: it scored %1 (lower is better). "
+                                    "Inbetweens come from the drawings moved along the motion.").arg(scores);
+}
+} // namespace
+
+std::string describeCorrectionUse(const CheckpointInfo &info) { return toStd(correctionUseText(info)); }
+
 } // namespace ib

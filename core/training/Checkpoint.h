@@ -39,6 +39,13 @@ struct CheckpointInfo {
     double baseScore = -1;
 };
 
+// What generation does with this model's network, as a sentence for the
+// person who trained it: for a residual network on motion-aligned inputs,
+// whether its correction is used and on what evidence (the refinement
+// check's figures, or that the cut was too short to check); empty for the
+// paper's presets, whose network output is the inbetween itself.
+std::string describeCorrectionUse(const CheckpointInfo &info);
+
 Status saveCheckpoint(const std::filesystem::path &path, InbetweenNet &net, torch::optim::Optimizer *optimizer,
                       const CheckpointInfo &info);
 

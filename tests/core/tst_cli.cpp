@@ -61,6 +61,9 @@ private Q_SLOTS:
             }
         }
         QVERIFY(sawProgress);
+        // Four drawings cannot spare any to check the correction on, and
+        // the run says that the inbetweens will not use it.
+        QVERIFY2(r.err.contains(QStringLiteral("correction is not used")) && r.err.contains(QStringLiteral("too short")), qPrintable(r.err));
 
         // An existing model is not overwritten by accident.
         r = test::runCli({QStringLiteral("train"), cut, QStringLiteral("--model"), model, QStringLiteral("--iterations"), QStringLiteral("8")});

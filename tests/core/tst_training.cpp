@@ -307,6 +307,36 @@ private Q_SLOTS:
         }
     }
 
+    // What the person who trained is told about the network's use: the
+    // check's own figures, or that there was nothing to check it on; and
+    // nothing for the paper's presets, whose output is the network's.
+    void correctionUseIsExplained()
+    {
+        CheckpointInfo info;
+        info.settings = *presetSettings("aligned");
+        info.refinementTriplets = 3;
+        info.refinementAccepted = false;
+        info.refinementScore = 332.1;
+        info.baseScore = 3.27;
+        QString text = QString::fromStdString(describeCorrectionUse(info));
+        QVERIFY2(text.contains(QStringLiteral("not used")) && text.contains(QStringLiteral("332.1 against 3.27"))
+                     && text.contains(QStringLiteral("3 held-out inbetween")),
+                 qPrintable(text));
+        info.refinementAccepted = true;
+        info.refinementScore = 0.0049;
+        info.baseScore = 0.0085;
+        info.refinementTriplets = 1;
+        text = QString::fromStdString(describeCorrectionUse(info));
+        QVERIFY2(text.contains(QStringLiteral("is used")) && text.contains(QStringLiteral("0.0049 against 0.0085"))
+                     && text.contains(QStringLiteral("1 held-out inbetween")),
+                 qPrintable(text));
+        info.refinementTriplets = 0;
+        text = QString::fromStdString(describeCorrectionUse(info));
+        QVERIFY2(text.contains(QStringLiteral("not used")) && text.contains(QStringLiteral("too short")), qPrintable(text));
+        info.settings = *presetSettings("scan");
+        QVERIFY(describeCorrectionUse(info).empty());
+    }
+
     // Which triplets the check holds out, worked out by hand from the rule
     // "every fourth motion triplet from the third, with the identity
     // triplet of its middle drawing, once there are four motion triplets".

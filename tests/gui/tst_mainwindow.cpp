@@ -423,6 +423,10 @@ private Q_SLOTS:
         QVERIFY2(outcome.kind == TrainingOutcome::Kind::Finished, qPrintable(outcome.message));
         QVERIFY(QFileInfo::exists(w.session().checkpointPath));
         QVERIFY(!panel->startFromBox()->isEnabled());
+        // Five drawings are too few to check the aligned preset's
+        // correction on: the dock says the inbetweens will not use it.
+        QVERIFY2(panel->statusText().contains(QStringLiteral("Training finished")) && panel->statusText().contains(QStringLiteral("too short")),
+                 qPrintable(panel->statusText()));
     }
 
     void closingDuringTrainingAsks()
