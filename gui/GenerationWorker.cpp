@@ -5,6 +5,7 @@
 #include "generation/Generation.h"
 #include "io/Cut.h"
 #include "io/ImageIo.h"
+#include "generation/MotionInterpolator.h"
 #include "generation/NetworkInterpolator.h"
 #include "net/CpuMemory.h"
 #include "net/Device.h"
@@ -53,16 +54,25 @@ bool GenerationWorker::start(const GenerationJob &job)
             auto device = resolveDevice(job.device.toStdString());
             if (!device.ok())
                 throw std::runtime_error(device.status().message);
-            auto checkpoint = Checkpoint::read(job.checkpointPath.toStdString());
-            if (!checkpoint.ok())
-                throw std::runtime_error(checkpoint.status().message);
-            auto net = checkpoint->restoreModel(*device);
-            if (!net.ok())
-                throw std::runtime_error(net.status().message);
-            TilingSettings tiling;
-            tiling.tileSize = std::max(64, job.tileSize / 16 * 16);
-            NetworkInterpolator interpolator(*net, *device, checkpoint->info().settings.precision, tiling,
-                                             InferenceOptions::from(checkpoint->info().settings, checkpoint->info().refinementAccepted));
+            std::unique_ptr<Interpolator> model;
+            if (job.checkpointPath.isEmpty()) {
+                // No model: the drawings moved along the motion picked for this cut.
+                auto motion = std::make_unique<MotionInterpolator>(MotionInterpolator::forCut(job.cut->drawings, detectMode(*job.cut)));
+                outcome.method = tr("from motion alone, no model (%1)").arg(QString::fromStdString(describeMotion(motion->motion(), motion->mode())));
+                model = std::move(motion);
+            } else {
+                auto checkpoint = Checkpoint::read(job.checkpointPath.toStdString());
+                if (!checkpoint.ok())
+                    throw std::runtime_error(checkpoint.status().message);
+                auto net = checkpoint->restoreModel(*device);
+                if (!net.ok())
+                    throw std::runtime_error(net.status().message);
+                TilingSettings tiling;
+                tiling.tileSize = std::max(64, job.tileSize / 16 * 16);
+                model = std::make_unique<NetworkInterpolator>(*net, *device, checkpoint->info().settings.precision, tiling,
+                                                              InferenceOptions::from(checkpoint->info().settings, checkpoint->info().refinementAccepted));
+            }
+            Interpolator &interpolator = *model;
             GenerationRequest request;
             request.factor = job.factor;
             request.outputFolder = job.outputFolder.toStdString();

@@ -34,7 +34,7 @@ struct GenerationExtra {
 
 struct GenerationJob {
     std::shared_ptr<const Cut> cut;
-    QString checkpointPath;
+    QString checkpointPath;       // empty: from motion alone (MotionInterpolator), no model
     QString device = QStringLiteral("auto");
     int factor = 4;
     QString outputFolder;
@@ -49,6 +49,7 @@ struct GenerationOutcome {
     int factor = 0;
     QString outputFolder;
     int framesDone = 0;
+    QString method;   // how the frames were made, when not by the cut's model ("from motion alone…")
 };
 
 class GenerationWorker : public QObject {

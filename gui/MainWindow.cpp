@@ -1244,8 +1244,8 @@ void MainWindow::updateActions()
         action(QLatin1String(name))->setEnabled(open);
     for (int r = 1; r <= 3; ++r)
         action(QStringLiteral("rhythm%1").arg(r))->setEnabled(open && !busy);
-    action(QStringLiteral("generate2"))->setEnabled(open && !busy && hasModel());
-    action(QStringLiteral("generate4"))->setEnabled(open && !busy && hasModel());
+    action(QStringLiteral("generate2"))->setEnabled(open && !busy);
+    action(QStringLiteral("generate4"))->setEnabled(open && !busy);
     action(QStringLiteral("cancelGeneration"))->setEnabled(busy);
     action(QStringLiteral("cancelExport"))->setEnabled(m_export->running());
     for (int f : {2, 4}) {
@@ -1254,9 +1254,11 @@ void MainWindow::updateActions()
         a->setChecked(open && m_session.factor() == f);
     }
     action(QStringLiteral("startOver"))->setEnabled(open && hasModel() && !m_training->running() && !busy);
-    const QString why = open ? tr("Train a model first (Training panel)") : tr("Open a cut first");
+    const QString how = !open ? tr("Open a cut first")
+                        : hasModel() ? tr("With the model trained on this cut")
+                                     : tr("No model yet: the drawings moved to the middle along optical flow (training adds the network's correction)");
     for (const char *name : {"generate2", "generate4"})
-        action(QLatin1String(name))->setToolTip(hasModel() ? action(QLatin1String(name))->text().remove(QLatin1Char('&')) : why);
+        action(QLatin1String(name))->setToolTip(action(QLatin1String(name))->text().remove(QLatin1Char('&')) + QStringLiteral(" — ") + how);
 }
 
 // ---------------------------------------------------------------------------
@@ -1377,10 +1379,6 @@ void MainWindow::generate(int factor)
 {
     if (!m_session.isOpen() || m_generation->running())
         return;
-    if (!hasModel()) {
-        setStatus(tr("Train a model first: generation uses the model saved by training"));
-        return;
-    }
     if (m_session.drawingCount() < 2) {
         setStatus(tr("Generating inbetweens needs at least 2 drawings"));
         return;
@@ -1394,7 +1392,11 @@ void MainWindow::generate(int factor)
     m_cache->setLoader(s.loader());
     GenerationJob job;
     job.cut = s.cut();
-    job.checkpointPath = s.checkpointPath;
+    // Without a model, the drawings moved along the cut's motion: what the
+    // aligned presets give when their correction is not used, in seconds.
+    const bool fromModel = hasModel();
+    if (fromModel)
+        job.checkpointPath = s.checkpointPath;
     job.device = m_trainingPanel->device();
     job.factor = factor;
     job.outputFolder = folder;
@@ -1425,7 +1427,10 @@ void MainWindow::generate(int factor)
     m_projectExists = true;
     markDirty();
     updateActions();
-    setStatus(tr("Generating ×%1 with the model saved at %2").arg(factor).arg(QFileInfo(s.checkpointPath).lastModified().toString(Qt::TextDate)));
+    if (fromModel)
+        setStatus(tr("Generating ×%1 with the model saved at %2").arg(factor).arg(QFileInfo(s.checkpointPath).lastModified().toString(Qt::TextDate)));
+    else
+        setStatus(tr("Generating ×%1 from motion alone (no model yet): the drawings moved to the middle along optical flow").arg(factor));
 }
 
 void MainWindow::cancelGeneration() { m_generation->cancel(); }
@@ -1476,7 +1481,12 @@ void MainWindow::onGenerationFinished(const GenerationOutcome &outcome)
     m_jobProgress->setVisible(false);
     switch (outcome.kind) {
     case GenerationOutcome::Kind::Finished:
-        setStatus(tr("Generated ×%1: %n frame(s) in %2", "", outcome.framesDone).arg(outcome.factor).arg(QDir::toNativeSeparators(outcome.outputFolder)));
+        if (outcome.method.isEmpty())
+            setStatus(tr("Generated ×%1: %n frame(s) in %2", "", outcome.framesDone).arg(outcome.factor).arg(QDir::toNativeSeparators(outcome.outputFolder)));
+        else
+            setStatus(tr("Generated ×%1 %3: %n frame(s) in %2", "", outcome.framesDone)
+                          .arg(outcome.factor)
+                          .arg(QDir::toNativeSeparators(outcome.outputFolder), outcome.method));
         break;
     case GenerationOutcome::Kind::Cancelled:
         setStatus(outcome.message.isEmpty() ? tr("Generation cancelled") : outcome.message);

@@ -232,16 +232,8 @@
         <translation>大きな絵を分けて処理するときのタイルの大きさ（ピクセル、既定は 1024）。</translation>
     </message>
     <message>
-        <source>Generate the inbetweens of a cut with a trained model.</source>
-        <translation>学習済みのモデルでカットの中割りを生成します。</translation>
-    </message>
-    <message>
         <source>generate needs exactly one CUT folder</source>
         <translation>generate には CUT フォルダーを 1 つだけ指定してください</translation>
-    </message>
-    <message>
-        <source>generate needs --model FILE and --out DIR</source>
-        <translation>generate には --model FILE と --out DIR が必要です</translation>
     </message>
     <message>
         <source>--factor must be 2 or 4</source>
@@ -855,6 +847,26 @@ Run &apos;inbetween COMMAND --help&apos; for the options of a command.</source>
         <source>Start the model from the weights of FILE (a model of the same preset) instead of random ones.</source>
         <translation>モデルをランダムな重みではなく FILE（同じプリセットのモデル）の重みから始めます。</translation>
     </message>
+    <message>
+        <source>No model: move the drawings to the middle along optical flow, as the aligned presets do before their network (seconds, no training).</source>
+        <translation>モデルを使わず、aligned 系プリセットがネットワークの前に行うのと同じく、オプティカルフローに沿って絵を中間位置へ移動します（学習なし、数秒）。</translation>
+    </message>
+    <message>
+        <source>With --motion-only: auto, scan (line drawings) or cel (painted); default auto.</source>
+        <translation>--motion-only のとき：auto、scan（線画）、cel（彩色済み）のいずれか。既定は auto。</translation>
+    </message>
+    <message>
+        <source>Generate the inbetweens of a cut with a trained model, or from motion alone.</source>
+        <translation>学習済みモデルで、または動きだけから、カットの中割りを生成します。</translation>
+    </message>
+    <message>
+        <source>generate needs --out DIR and either --model FILE or --motion-only</source>
+        <translation>generate には --out DIR と、--model FILE または --motion-only のどちらか一方が必要です</translation>
+    </message>
+    <message>
+        <source>From motion alone (%1 mode, no model): %2</source>
+        <translation>動きだけから生成（%1 モード、モデルなし）：%2</translation>
+    </message>
 </context>
 <context>
     <name>Cut</name>
@@ -1358,6 +1370,25 @@ Run &apos;inbetween COMMAND --help&apos; for the options of a command.</source>
     </message>
 </context>
 <context>
+    <name>Motion</name>
+    <message>
+        <source>flow on drawings blurred by %1 % of their size</source>
+        <translation>画像サイズの %1 % でぼかした動画のオプティカルフロー</translation>
+    </message>
+    <message>
+        <source>flow on distance to the lines</source>
+        <translation>線までの距離によるオプティカルフロー</translation>
+    </message>
+    <message>
+        <source>none (drawings held)</source>
+        <translation>なし（止め）</translation>
+    </message>
+    <message>
+        <source>%1, blended %2 % with the cross-fade</source>
+        <translation>%1、クロスフェードと %2 % 混合</translation>
+    </message>
+</context>
+<context>
     <name>PresetText</name>
     <message>
         <source>the paper&apos;s douga setting: full network, 1024×512 crops, batch 13, lr 2e-4</source>
@@ -1549,24 +1580,8 @@ Run &apos;inbetween COMMAND --help&apos; for the options of a command.</source>
         <translation>このカットの動き：%1（カット自身の動画から選択）</translation>
     </message>
     <message>
-        <source>flow on drawings blurred by %1 % of their size</source>
-        <translation>画像サイズの %1 % でぼかした動画のオプティカルフロー</translation>
-    </message>
-    <message>
-        <source>flow on distance to the lines</source>
-        <translation>線までの距離によるオプティカルフロー</translation>
-    </message>
-    <message>
-        <source>none (drawings held)</source>
-        <translation>なし（止め）</translation>
-    </message>
-    <message>
         <source>This cut has too few drawings to check the network&apos;s correction on drawings it did not learn; generation will use the aligned drawings</source>
         <translation>このカットは絵の枚数が少なく、学習していない絵でネットワークの補正を確認できません。生成には位置合わせした絵を使います</translation>
-    </message>
-    <message>
-        <source>%1, blended %2 % with the cross-fade</source>
-        <translation>%1、クロスフェードと %2 % 混合</translation>
     </message>
     <message>
         <source>width %1</source>
@@ -1878,6 +1893,10 @@ Run &apos;inbetween COMMAND --help&apos; for the options of a command.</source>
     <message>
         <source>Generation failed: %1</source>
         <translation>生成に失敗しました: %1</translation>
+    </message>
+    <message>
+        <source>from motion alone, no model (%1)</source>
+        <translation>動きだけから、モデルなし（%1）</translation>
     </message>
 </context>
 <context>
@@ -2219,10 +2238,6 @@ Run &apos;inbetween COMMAND --help&apos; for the options of a command.</source>
         <translation>%1 — 中割りスタジオ</translation>
     </message>
     <message>
-        <source>Train a model first (Training panel)</source>
-        <translation>先にモデルを学習してください（学習パネル）</translation>
-    </message>
-    <message>
         <source>Open a cut first</source>
         <translation>先にカットを開いてください</translation>
     </message>
@@ -2253,10 +2268,6 @@ Run &apos;inbetween COMMAND --help&apos; for the options of a command.</source>
     <message>
         <source>The model was deleted; Start trains a new one</source>
         <translation>モデルを削除しました。「開始」で新しく学習します</translation>
-    </message>
-    <message>
-        <source>Train a model first: generation uses the model saved by training</source>
-        <translation>先にモデルを学習してください。生成には学習で保存したモデルを使います</translation>
     </message>
     <message>
         <source>Generating inbetweens needs at least 2 drawings</source>
@@ -2395,6 +2406,24 @@ Run &apos;inbetween COMMAND --help&apos; for the options of a command.</source>
     <message>
         <source>Cancel E&amp;xport</source>
         <translation>書き出しを中止(&amp;X)</translation>
+    </message>
+    <message>
+        <source>With the model trained on this cut</source>
+        <translation>このカットで学習したモデルで生成</translation>
+    </message>
+    <message>
+        <source>No model yet: the drawings moved to the middle along optical flow (training adds the network&apos;s correction)</source>
+        <translation>モデルはまだありません：オプティカルフローに沿って絵を中間位置へ移動します（学習するとネットワークの補正が加わります）</translation>
+    </message>
+    <message>
+        <source>Generating ×%1 from motion alone (no model yet): the drawings moved to the middle along optical flow</source>
+        <translation>動きだけから ×%1 を生成しています（モデルなし）：オプティカルフローに沿って絵を中間位置へ移動</translation>
+    </message>
+    <message numerus="yes">
+        <source>Generated ×%1 %3: %n frame(s) in %2</source>
+        <translation>
+            <numerusform>×%1 を生成しました（%3）: %n フレーム、%2</numerusform>
+        </translation>
     </message>
 </context>
 <context>

@@ -3,6 +3,7 @@
 #include "cli/Commands.h"
 #include "cli/CommandSupport.h"
 #include "generation/Generation.h"
+#include "generation/MotionInterpolator.h"
 #include "generation/NetworkInterpolator.h"
 #include "net/Device.h"
 #include "training/Checkpoint.h"
@@ -13,6 +14,8 @@
 #include <QJsonObject>
 
 #include <cmath>
+#include <memory>
+#include <optional>
 
 namespace ib::cli {
 
@@ -185,13 +188,18 @@ int runGenerate(const QStringList &arguments)
     const QCommandLineOption threads(QStringLiteral("threads"), TrainText::tr("Compute threads (default: physical cores)."), QStringLiteral("N"), QStringLiteral("0"));
     const QCommandLineOption tile(QStringLiteral("tile"), TrainText::tr("Tile size in pixels for large drawings (default 1024)."), QStringLiteral("PX"), QStringLiteral("1024"));
     const QCommandLineOption progress(QStringLiteral("progress"), TrainText::tr("auto, bar, lines, json or none."), QStringLiteral("STYLE"), QStringLiteral("auto"));
-    parser.addOptions({model, out, factor, format, device, precision, threads, tile, progress});
-    if (auto code = parseOrExit(parser, arguments, TrainText::tr("Generate the inbetweens of a cut with a trained model.")))
+    const QCommandLineOption motionOnly(QStringLiteral("motion-only"),
+                                        TrainText::tr("No model: move the drawings to the middle along optical flow, as the aligned "
+                                                      "presets do before their network (seconds, no training)."));
+    const QCommandLineOption mode(QStringLiteral("mode"), TrainText::tr("With --motion-only: auto, scan (line drawings) or cel (painted); default auto."),
+                                  QStringLiteral("MODE"), QStringLiteral("auto"));
+    parser.addOptions({model, motionOnly, mode, out, factor, format, device, precision, threads, tile, progress});
+    if (auto code = parseOrExit(parser, arguments, TrainText::tr("Generate the inbetweens of a cut with a trained model, or from motion alone.")))
         return *code;
     if (parser.positionalArguments().size() != 1)
         return usageError(TrainText::tr("generate needs exactly one CUT folder"));
-    if (!parser.isSet(model) || !parser.isSet(out))
-        return usageError(TrainText::tr("generate needs --model FILE and --out DIR"));
+    if (parser.isSet(model) == parser.isSet(motionOnly) || !parser.isSet(out))
+        return usageError(TrainText::tr("generate needs --out DIR and either --model FILE or --motion-only"));
     bool ok = false;
     const int f = parser.value(factor).toInt(&ok);
     if (!ok || (f != 2 && f != 4))
@@ -216,23 +224,38 @@ int runGenerate(const QStringList &arguments)
     if (!dev.ok())
         return report(dev.status());
 
-    auto checkpoint = Checkpoint::read(parser.value(model).toStdString());
-    if (!checkpoint.ok())
-        return report(checkpoint.status());
-    auto net = checkpoint->restoreModel(*dev);
-    if (!net.ok())
-        return report(net.status());
+    std::optional<Checkpoint> checkpoint;
+    if (parser.isSet(model)) {
+        auto read = Checkpoint::read(parser.value(model).toStdString());
+        if (!read.ok())
+            return report(read.status());
+        checkpoint = std::move(*read);
+    }
     auto cut = loadCut(parser.positionalArguments().front().toStdString());
     if (!cut.ok())
         return report(cut.status());
     for (const auto &note : cut->notes)
         printError(QString::fromStdString(note));
-    const CheckpointInfo &info = checkpoint->info();
-    if (info.imageWidth != cut->size().width || info.imageHeight != cut->size().height)
-        printError(TrainText::tr("Note: the model was trained on %1×%2 drawings; this cut is %3×%4")
-                       .arg(info.imageWidth).arg(info.imageHeight).arg(cut->size().width).arg(cut->size().height));
 
-    NetworkInterpolator interpolator(*net, *dev, prec, tiling, InferenceOptions::from(info.settings, info.refinementAccepted));
+    std::unique_ptr<Interpolator> interpolator;
+    if (checkpoint) {
+        auto net = checkpoint->restoreModel(*dev);
+        if (!net.ok())
+            return report(net.status());
+        const CheckpointInfo &info = checkpoint->info();
+        if (info.imageWidth != cut->size().width || info.imageHeight != cut->size().height)
+            printError(TrainText::tr("Note: the model was trained on %1×%2 drawings; this cut is %3×%4")
+                           .arg(info.imageWidth).arg(info.imageHeight).arg(cut->size().width).arg(cut->size().height));
+        interpolator = std::make_unique<NetworkInterpolator>(*net, *dev, prec, tiling, InferenceOptions::from(info.settings, info.refinementAccepted));
+    } else {
+        auto settings = settingsFromOptions(QStringLiteral("aligned"), parser.value(mode), QStringLiteral("fp32"), *cut);
+        if (!settings.ok())
+            return report(settings.status());
+        auto motion = std::make_unique<MotionInterpolator>(MotionInterpolator::forCut(cut->drawings, settings->mode));
+        printError(TrainText::tr("From motion alone (%1 mode, no model): %2")
+                       .arg(QString::fromLatin1(modeName(motion->mode())), QString::fromStdString(describeMotion(motion->motion(), motion->mode()))));
+        interpolator = std::move(motion);
+    }
     GenerationRequest request;
     request.factor = f;
     request.outputFolder = parser.value(out).toStdString();
@@ -245,7 +268,7 @@ int runGenerate(const QStringList &arguments)
     Status status;
     {
         InterruptWatcher watcher([&] { cancel.cancel(); });
-        status = generateSequence(*cut, interpolator, request, &cancel, callbacks);
+        status = generateSequence(*cut, *interpolator, request, &cancel, callbacks);
     }
     bar.finish();
     if (status.ok())

@@ -1,6 +1,9 @@
 #include "generation/MotionAlignment.h"
 #include "evaluation/Metrics.h"
 
+#include <QCoreApplication>
+#include <QString>
+
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
@@ -34,6 +37,27 @@ cv::Mat distanceField(const cv::Mat &rgb)
     return out;
 }
 } // namespace
+
+namespace {
+struct MotionText {
+    Q_DECLARE_TR_FUNCTIONS(Motion)
+};
+
+// QString in the signature: lupdate loses the context of a function whose
+// return type names std::.
+QString motionText(const MotionSettings &motion, DrawingMode mode)
+{
+    const double blur = motion.blur > 0 ? motion.blur : MotionAligner::defaultBlur(mode);
+    QString text = motion.flow == MotionFlow::Blur ? MotionText::tr("flow on drawings blurred by %1 % of their size").arg(blur * 100, 0, 'g', 2)
+                   : motion.flow == MotionFlow::DistanceField ? MotionText::tr("flow on distance to the lines")
+                                                              : MotionText::tr("none (drawings held)");
+    if (motion.flow != MotionFlow::Hold && mode == DrawingMode::Cel && motion.warpShare < 1.0)
+        text = MotionText::tr("%1, blended %2 % with the cross-fade").arg(text).arg(std::lround((1.0 - motion.warpShare) * 100));
+    return text;
+}
+} // namespace
+
+std::string describeMotion(const MotionSettings &motion, DrawingMode mode) { return motionText(motion, mode).toStdString(); }
 
 const char *motionFlowName(MotionFlow f)
 {

@@ -48,6 +48,10 @@ struct MotionSettings {
     double warpShare = 1.0;
 };
 
+// The motion in words, for the person who trained or generated: "flow on
+// drawings blurred by 1 % of their size", "none (drawings held)"...
+std::string describeMotion(const MotionSettings &motion, DrawingMode mode);
+
 struct AlignedPair {
     cv::Mat first;   // first drawing moved halfway toward the second
     cv::Mat second;  // second drawing moved halfway toward the first

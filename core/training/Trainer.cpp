@@ -274,13 +274,8 @@ Status runTraining(const TrainingRequest &request, TrainingControl &control, con
         }
         if (!resumeFrom && settings.alignInputs) {
             settings.motion = calibrateMotion(*request.drawings, settings.mode);
-            QString motion = settings.motion.flow == MotionFlow::Blur
-                                 ? TrainerText::tr("flow on drawings blurred by %1 % of their size").arg(settings.motion.blur * 100, 0, 'g', 2)
-                             : settings.motion.flow == MotionFlow::DistanceField ? TrainerText::tr("flow on distance to the lines")
-                                                                                  : TrainerText::tr("none (drawings held)");
-            if (settings.motion.flow != MotionFlow::Hold && settings.motion.warpShare < 1.0)
-                motion = TrainerText::tr("%1, blended %2 % with the cross-fade").arg(motion).arg(std::lround((1.0 - settings.motion.warpShare) * 100));
-            note(TrainerText::tr("Motion for this cut: %1 (picked on its own drawings)").arg(motion));
+            note(TrainerText::tr("Motion for this cut: %1 (picked on its own drawings)")
+                     .arg(QString::fromStdString(describeMotion(settings.motion, settings.mode))));
         }
         info.settings = settings;
         info.imageWidth = imageSize.width;

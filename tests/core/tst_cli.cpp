@@ -9,6 +9,8 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include <opencv2/imgcodecs.hpp>
+
 using namespace ib;
 
 class TestCli : public QObject {
@@ -105,6 +107,26 @@ private Q_SLOTS:
                           QStringLiteral("--factor"), QStringLiteral("2")});
         QVERIFY2(r.exitCode == 0, qPrintable(r.err));
         QCOMPARE(QDir(out2).entryList({QStringLiteral("*.png")}).size(), 7); // 2(n−1)+1
+
+        // From motion alone, no model: the same frames as that model's,
+        // whose correction is not used on a cut this short.
+        const QString motion = dir.filePath(QStringLiteral("motion"));
+        r = test::runCli({QStringLiteral("generate"), cut, QStringLiteral("--motion-only"), QStringLiteral("--out"), motion,
+                          QStringLiteral("--factor"), QStringLiteral("2")});
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+        QVERIFY2(r.err.contains(QStringLiteral("From motion alone")), qPrintable(r.err));
+        const QStringList frames = QDir(out2).entryList({QStringLiteral("*.png")});
+        QCOMPARE(QDir(motion).entryList({QStringLiteral("*.png")}), frames);
+        for (const QString &name : frames) {
+            const cv::Mat fromModel = cv::imread(QDir(out2).filePath(name).toStdString(), cv::IMREAD_UNCHANGED);
+            const cv::Mat fromMotion = cv::imread(QDir(motion).filePath(name).toStdString(), cv::IMREAD_UNCHANGED);
+            QVERIFY2(!fromModel.empty() && cv::norm(fromModel, fromMotion, cv::NORM_INF) == 0, qPrintable(name));
+        }
+        // One source or the other.
+        r = test::runCli({QStringLiteral("generate"), cut, QStringLiteral("--motion-only"), QStringLiteral("--model"), model, QStringLiteral("--out"), motion});
+        QCOMPARE(r.exitCode, 2);
+        r = test::runCli({QStringLiteral("generate"), cut, QStringLiteral("--out"), motion});
+        QCOMPARE(r.exitCode, 2);
     }
 
     void exportWritesSequencePreviewAndTimesheet()

@@ -2,6 +2,7 @@
 #include "TestSupport.h"
 #include "generation/Generation.h"
 #include "generation/MotionAlignment.h"
+#include "generation/MotionInterpolator.h"
 #include "generation/NetworkInterpolator.h"
 #include "io/ImageIo.h"
 
@@ -201,6 +202,56 @@ private Q_SLOTS:
                 QCOMPARE(out.at<cv::Vec3f>(y, x)[1], expected);
             }
         }
+    }
+
+    // Inbetweens from motion alone. Held drawings: line art returns the
+    // first drawing unchanged, cels the cross-fade (a + b)/2, worked out
+    // here pixel by pixel. A moving disc of line art lands halfway: its ink
+    // centre, measured on the output, is at x = 48 between 40 and 56. And
+    // it is what the aligned presets generate when their correction is not
+    // used, pixel for pixel (NetworkInterpolator with the check failed).
+    void motionAloneInbetweens()
+    {
+        const cv::Size size(96, 64);
+        const cv::Mat a = test::discDrawing(size, 40, 32, 8), b = test::discDrawing(size, 56, 32, 8);
+        MotionSettings hold;
+        hold.flow = MotionFlow::Hold;
+        MotionInterpolator heldLines(DrawingMode::Scan, hold);
+        QCOMPARE(cv::norm(heldLines.interpolate(a, b), a, cv::NORM_INF), 0.0);
+        MotionInterpolator heldCels(DrawingMode::Cel, hold);
+        const cv::Mat fade = heldCels.interpolate(a, b);
+        for (int y = 0; y < size.height; ++y)
+            for (int x = 0; x < size.width; ++x) {
+                const float expected = 0.5f * (a.at<cv::Vec3f>(y, x)[0] + b.at<cv::Vec3f>(y, x)[0]);
+                QVERIFY(std::abs(fade.at<cv::Vec3f>(y, x)[0] - expected) < 1e-6f);
+            }
+
+        MotionInterpolator lines(DrawingMode::Scan, MotionSettings{});
+        const cv::Mat middle = lines.interpolate(a, b);
+        double inkSum = 0, xSum = 0;
+        for (int y = 0; y < size.height; ++y)
+            for (int x = 0; x < size.width; ++x) {
+                const double ink = 1.0 - middle.at<cv::Vec3f>(y, x)[0];
+                inkSum += ink;
+                xSum += ink * x;
+            }
+        QVERIFY(inkSum > 100);
+        QVERIFY2(std::abs(xSum / inkSum - 48.0) < 1.5, qPrintable(QString::number(xSum / inkSum)));
+        QCOMPARE(middle.at<cv::Vec3f>(2, 2)[0], 1.0f); // paper stays white
+
+        for (DrawingMode mode : {DrawingMode::Scan, DrawingMode::Cel}) {
+            TrainingSettings s = *presetSettings("aligned");
+            s.mode = mode;
+            s.network.shape.width = 0.125;
+            s.network.residualFromFirst = mode == DrawingMode::Scan; // as the trainer sets it
+            InbetweenNet net(s.network);
+            NetworkInterpolator rejected(net, torch::kCPU, Precision::Float32, TilingSettings{}, InferenceOptions::from(s, false));
+            MotionInterpolator motion(mode, s.motion);
+            QCOMPARE(cv::norm(motion.interpolate(a, b), rejected.interpolate(a, b), cv::NORM_INF), 0.0);
+        }
+        // The cut's own motion: a disc moving steadily is not a hold.
+        const MotionInterpolator picked = MotionInterpolator::forCut(test::movingDisc(size, 5, 8, 8), DrawingMode::Scan);
+        QVERIFY(picked.motion().flow != MotionFlow::Hold);
     }
 
     // Calibration on the cut's own drawings. A ring outline moving 10 px per

@@ -28,6 +28,9 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
 using namespace ib;
 
 namespace {
@@ -158,6 +161,38 @@ private Q_SLOTS:
         QTest::qWait(200);
         QTest::keyClick(&w, Qt::Key_Space);
         QVERIFY(!w.isPlaying());
+    }
+
+    // A cut without a model generates from motion alone, at once, and says
+    // so; the frames are the drawings moved halfway (the disc's centre).
+    void generatesFromMotionAloneWithoutAModel()
+    {
+        const QString cut = m_dir.filePath(QStringLiteral("no_model"));
+        test::writeCut(cut.toStdString(), test::movingDisc(cv::Size(64, 64), 3, 8.0, 6));
+        MainWindow w(testOptions());
+        QVERIFY(showActive(w));
+        QVERIFY(openAndWait(w, cut));
+        QVERIFY(!QFileInfo::exists(w.session().checkpointPath));
+        QVERIFY(w.action(QStringLiteral("generate2"))->isEnabled());
+        QVERIFY(w.action(QStringLiteral("generate2"))->toolTip().contains(QStringLiteral("No model yet")));
+        QSignalSpy generated(&w, &MainWindow::generationFinished);
+        w.action(QStringLiteral("generate2"))->trigger();
+        QVERIFY(generated.wait(120000));
+        const auto gen = generated.takeFirst().first().value<GenerationOutcome>();
+        QVERIFY2(gen.kind == GenerationOutcome::Kind::Finished, qPrintable(gen.message));
+        QVERIFY2(w.statusMessage().contains(QStringLiteral("from motion alone")), qPrintable(w.statusMessage()));
+        QCOMPARE(w.frameCount(), 5);
+        // 0002.png lies between the first two drawings.
+        const cv::Mat middle = cv::imread(QDir(gen.outputFolder).filePath(QStringLiteral("0002.png")).toStdString(), cv::IMREAD_GRAYSCALE);
+        QVERIFY(!middle.empty());
+        const cv::Moments m = cv::moments(255 - middle);
+        QVERIFY(m.m00 > 0);
+        const double centre = m.m10 / m.m00;
+        const cv::Mat first = cv::imread(cut.toStdString() + "/0001.png", cv::IMREAD_GRAYSCALE);
+        const cv::Mat second = cv::imread(cut.toStdString() + "/0002.png", cv::IMREAD_GRAYSCALE);
+        const cv::Moments ma = cv::moments(255 - first), mb = cv::moments(255 - second);
+        const double halfway = 0.5 * (ma.m10 / ma.m00 + mb.m10 / mb.m00);
+        QVERIFY2(std::abs(centre - halfway) < 1.5, qPrintable(QStringLiteral("%1 vs %2").arg(centre).arg(halfway)));
     }
 
     void trainsGeneratesExportsAndReopens()

@@ -1,0 +1,38 @@
+#pragma once
+// Inbetweens from motion alone, with no network and no training: each pair
+// moved to the middle along optical flow exactly as the aligned presets move
+// it before their network (line art: the first drawing's ink splatted
+// halfway; cels: the mean of both drawings warped halfway, blended with the
+// cross-fade by the motion's warp share). This is what those presets
+// generate when their network's correction is not used, so a cut gets it
+// in seconds, before (or instead of) training.
+// Not thread-safe: use one instance per thread (it owns a DIS flow object).
+
+#include "generation/Interpolator.h"
+#include "generation/MotionAlignment.h"
+
+#include <opencv2/core.hpp>
+
+#include <vector>
+
+namespace ib {
+
+class MotionInterpolator : public Interpolator {
+public:
+    // `mode`: detectMode(cut) when the user has not said.
+    MotionInterpolator(DrawingMode mode, MotionSettings motion);
+    // The motion picked for this cut on its own drawings (calibrateMotion).
+    static MotionInterpolator forCut(const std::vector<cv::Mat> &drawings, DrawingMode mode);
+
+    cv::Mat interpolate(const cv::Mat &first, const cv::Mat &second) override;
+    std::string name() const override { return "motion"; }
+
+    DrawingMode mode() const { return m_aligner.mode(); }
+    const MotionSettings &motion() const { return m_motion; }
+
+private:
+    MotionSettings m_motion;
+    MotionAligner m_aligner;
+};
+
+} // namespace ib
