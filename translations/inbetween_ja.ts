@@ -867,6 +867,14 @@ Run &apos;inbetween COMMAND --help&apos; for the options of a command.</source>
         <source>From motion alone (%1 mode, no model): %2</source>
         <translation>動きだけから生成（%1 モード、モデルなし）：%2</translation>
     </message>
+    <message>
+        <source>The network&apos;s correction: CD %1 against %2 for motion alone</source>
+        <translation>ネットワークの補正：CD %1（動きだけでは %2）</translation>
+    </message>
+    <message>
+        <source>The network&apos;s correction: PSNR %1 against %2 dB for motion alone (%3 dB)</source>
+        <translation>ネットワークの補正：PSNR %1 dB（動きだけでは %2 dB、差 %3 dB）</translation>
+    </message>
 </context>
 <context>
     <name>Cut</name>

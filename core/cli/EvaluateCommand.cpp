@@ -7,6 +7,7 @@
 #include "cli/CommandSupport.h"
 #include "evaluation/Baselines.h"
 #include "evaluation/Evaluation.h"
+#include "generation/MotionInterpolator.h"
 #include "generation/NetworkInterpolator.h"
 #include "io/AtomicFile.h"
 #include "net/Device.h"
@@ -362,6 +363,14 @@ int runEvaluate(const QStringList &arguments)
             modelNames.push_back(model->otherPrecision->name());
         }
     }
+    // The aligned presets' own input, scored beside the model: how much
+    // the network's correction adds (or takes away) on the held-out frames.
+    std::unique_ptr<MotionInterpolator> motionAlone;
+    if (model && model->settings.alignInputs && model->settings.network.residual) {
+        motionAlone = std::make_unique<MotionInterpolator>(model->settings.mode, model->settings.motion);
+        methods.push_back(motionAlone.get());
+        modelNames.push_back(motionAlone->name());
+    }
     methods.push_back(&repeat);
     methods.push_back(&crossFade);
     methods.push_back(&flow);
@@ -426,6 +435,17 @@ int runEvaluate(const QStringList &arguments)
                       .arg(other.chamfer, 0, 'f', 3).arg(mine.chamfer, 0, 'f', 3)
                       .arg(mine.chamfer > 0 ? 100.0 * (other.chamfer - mine.chamfer) / mine.chamfer : 0.0, 0, 'f', 2)
                       .arg(other.psnr, 0, 'f', 3).arg(mine.psnr, 0, 'f', 3));
+    }
+    if (motionAlone) {
+        // results follow `methods`: the model first, the motion alone after it.
+        const auto motionResult = std::find_if(results.begin(), results.end(),
+                                               [&](const MethodEvaluation &m) { return m.method == motionAlone->name(); });
+        if (motionResult != results.end()) {
+            const FrameScores &mine = results[0].mean, &base = motionResult->mean;
+            printLine(info.lineArt ? EvalText::tr("The network's correction: CD %1 against %2 for motion alone").arg(mine.chamfer, 0, 'f', 3).arg(base.chamfer, 0, 'f', 3)
+                                   : EvalText::tr("The network's correction: PSNR %1 against %2 dB for motion alone (%3 dB)")
+                                         .arg(mine.psnr, 0, 'f', 3).arg(base.psnr, 0, 'f', 3).arg(mine.psnr - base.psnr, 0, 'f', 3));
+        }
     }
     if (!model)
         printLine(EvalText::tr("Model: not trained (--baselines-only)"));

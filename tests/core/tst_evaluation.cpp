@@ -256,9 +256,20 @@ private Q_SLOTS:
         QVERIFY(training.value(QStringLiteral("trained")).toBool());
         QVERIFY(training.value(QStringLiteral("iterations")).toDouble() >= 1);
         const QJsonArray methods = root.value(QStringLiteral("methods")).toArray();
-        QCOMPARE(methods.size(), 4);
+        // The model, the aligned preset's motion alone, three baselines.
+        QCOMPARE(methods.size(), 5);
         QCOMPARE(methods[0].toObject().value(QStringLiteral("name")).toString(), QStringLiteral("model"));
         QCOMPARE(methods[0].toObject().value(QStringLiteral("frames")).toArray().size(), 2);
+        QCOMPARE(methods[1].toObject().value(QStringLiteral("name")).toString(), QStringLiteral("motion"));
+        // A cut of three drawings cannot check the correction, so the model
+        // generates the motion alone: the same scores, to the last digit.
+        QVERIFY(!training.value(QStringLiteral("refinementAccepted")).toBool());
+        const QJsonObject modelMean = methods[0].toObject().value(QStringLiteral("mean")).toObject();
+        const QJsonObject motionMean = methods[1].toObject().value(QStringLiteral("mean")).toObject();
+        for (const char *key : {"cd", "psnr"})
+            QCOMPARE(modelMean.value(QLatin1String(key)).toDouble(), motionMean.value(QLatin1String(key)).toDouble());
+        QVERIFY2(r.out.contains(QStringLiteral("The network's correction:")), qPrintable(r.out));
+        QCOMPARE(root.value(QStringLiteral("best_baseline")).toString() == QLatin1String("motion"), false);
     }
 };
 
