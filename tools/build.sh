@@ -28,7 +28,7 @@ packages=(
     libtorch-dev libopenblas0-pthread
     libopencv-dev
     qt6-base-dev qt6-base-dev-tools qt6-tools-dev qt6-tools-dev-tools qt6-l10n-tools
-    qt6-charts-dev qt6-translations-l10n libgl-dev
+    qt6-charts-dev qt6-translations-l10n libgl-dev libqt6opengl6-dev
     xvfb xauth
     desktop-file-utils appstream
     slurm-wlm munge

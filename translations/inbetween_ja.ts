@@ -875,6 +875,18 @@ Run &apos;inbetween COMMAND --help&apos; for the options of a command.</source>
         <source>The network&apos;s correction: PSNR %1 against %2 dB for motion alone (%3 dB)</source>
         <translation>ネットワークの補正：PSNR %1 dB（動きだけでは %2 dB、差 %3 dB）</translation>
     </message>
+    <message>
+        <source>Score the default preset&apos;s inbetweens from motion alone, with the baselines (no training).</source>
+        <translation>既定のプリセットが動きだけから作る中割りを、ベースラインと一緒に採点します（学習しません）。</translation>
+    </message>
+    <message>
+        <source>--baselines-only and --motion-only both leave training out: pass one of the two</source>
+        <translation>--baselines-only と --motion-only はどちらも学習を省きます。どちらか一方を指定してください</translation>
+    </message>
+    <message>
+        <source>Motion alone: %1 (not trained, --motion-only)</source>
+        <translation>動きだけ：%1（学習なし、--motion-only）</translation>
+    </message>
 </context>
 <context>
     <name>Cut</name>

@@ -250,8 +250,9 @@ int runEvaluate(const QStringList &arguments)
     const QCommandLineOption factor(QStringLiteral("factor"), EvalText::tr("2: hold out every second frame; 4: keep every fourth frame and hold out the 1/4, 1/2, 3/4 frames (default 2)."), QStringLiteral("F"), QStringLiteral("2"));
     const QCommandLineOption comparePrecision(QStringLiteral("compare-precision"), EvalText::tr("Also score the trained model generating in the other precision (fp32 and bf16)."));
     const QCommandLineOption baselinesOnly(QStringLiteral("baselines-only"), EvalText::tr("Score only the baselines (no training)."));
+    const QCommandLineOption motionOnly(QStringLiteral("motion-only"), EvalText::tr("Score the default preset's inbetweens from motion alone, with the baselines (no training)."));
     const QCommandLineOption startFrom(QStringLiteral("start-from"), EvalText::tr("Start the model from the weights of FILE (a model of the same preset) instead of random ones."), QStringLiteral("FILE"));
-    parser.addOptions({minutes, preset, device, threads, progress, json, factor, comparePrecision, baselinesOnly, startFrom});
+    parser.addOptions({minutes, preset, device, threads, progress, json, factor, comparePrecision, baselinesOnly, motionOnly, startFrom});
     if (auto code = parseOrExit(parser, arguments, EvalText::tr("Hold-out evaluation: train on part of a real sequence, predict the frames left out, score the model and the baselines.")))
         return *code;
     if (parser.positionalArguments().size() != 1)
@@ -269,7 +270,9 @@ int runEvaluate(const QStringList &arguments)
     const auto style = parseProgressStyle(parser.value(progress));
     if (!style)
         return usageError(EvalText::tr("Unknown progress style '%1'").arg(parser.value(progress)));
-    const bool withModel = !parser.isSet(baselinesOnly);
+    if (parser.isSet(baselinesOnly) && parser.isSet(motionOnly))
+        return usageError(EvalText::tr("--baselines-only and --motion-only both leave training out: pass one of the two"));
+    const bool withModel = !parser.isSet(baselinesOnly) && !parser.isSet(motionOnly);
     if (parser.isSet(json)) {
         // Found out now rather than after minutes of training.
         const std::filesystem::path parent = std::filesystem::path(parser.value(json).toStdString()).parent_path();
@@ -365,9 +368,15 @@ int runEvaluate(const QStringList &arguments)
     }
     // The aligned presets' own input, scored beside the model: how much
     // the network's correction adds (or takes away) on the held-out frames.
+    // With --motion-only it is scored without a model, its motion picked on
+    // the cut as training would pick it.
     std::unique_ptr<MotionInterpolator> motionAlone;
-    if (model && model->settings.alignInputs && model->settings.network.residual) {
+    if (model && model->settings.alignInputs && model->settings.network.residual)
         motionAlone = std::make_unique<MotionInterpolator>(model->settings.mode, model->settings.motion);
+    else if (parser.isSet(motionOnly))
+        motionAlone = std::make_unique<MotionInterpolator>(
+            MotionInterpolator::forCut(cutDrawings, info.lineArt ? DrawingMode::Scan : DrawingMode::Cel));
+    if (motionAlone) {
         methods.push_back(motionAlone.get());
         modelNames.push_back(motionAlone->name());
     }
@@ -436,7 +445,7 @@ int runEvaluate(const QStringList &arguments)
                       .arg(mine.chamfer > 0 ? 100.0 * (other.chamfer - mine.chamfer) / mine.chamfer : 0.0, 0, 'f', 2)
                       .arg(other.psnr, 0, 'f', 3).arg(mine.psnr, 0, 'f', 3));
     }
-    if (motionAlone) {
+    if (model && motionAlone) {
         // results follow `methods`: the model first, the motion alone after it.
         const auto motionResult = std::find_if(results.begin(), results.end(),
                                                [&](const MethodEvaluation &m) { return m.method == motionAlone->name(); });
@@ -447,7 +456,10 @@ int runEvaluate(const QStringList &arguments)
                                          .arg(mine.psnr, 0, 'f', 3).arg(base.psnr, 0, 'f', 3).arg(mine.psnr - base.psnr, 0, 'f', 3));
         }
     }
-    if (!model)
+    if (!model && motionAlone)
+        printLine(EvalText::tr("Motion alone: %1 (not trained, --motion-only)")
+                      .arg(QString::fromStdString(describeMotion(motionAlone->motion(), motionAlone->mode()))));
+    else if (!model)
         printLine(EvalText::tr("Model: not trained (--baselines-only)"));
 
     if (parser.isSet(json)) {
@@ -483,6 +495,14 @@ int runEvaluate(const QStringList &arguments)
             training[QStringLiteral("device")] = QString::fromStdString(dev->str());
             if (parser.isSet(startFrom))
                 training[QStringLiteral("start_from")] = parser.value(startFrom);
+        }
+        if (motionAlone) {
+            QJsonObject motion;
+            motion[QStringLiteral("flow")] = QLatin1String(motionFlowName(motionAlone->motion().flow));
+            motion[QStringLiteral("blur")] = motionAlone->motion().blur;
+            motion[QStringLiteral("warpShare")] = motionAlone->motion().warpShare;
+            motion[QStringLiteral("description")] = QString::fromStdString(describeMotion(motionAlone->motion(), motionAlone->mode()));
+            root[QStringLiteral("motion")] = motion;
         }
         root[QStringLiteral("training")] = training;
         QJsonArray methodArray;

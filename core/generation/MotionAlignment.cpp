@@ -108,7 +108,7 @@ AlignedPair MotionAligner::alignTowardMiddle(const cv::Mat &first, const cv::Mat
     const cv::Mat forward = flow(first, second);
     const cv::Mat backward = flow(second, first);
     if (m_mode == DrawingMode::Scan)
-        return {splatInkByFlow(first, forward, 0.5), splatInkByFlow(second, backward, 0.5)};
+        return {moveLinesByFlow(first, forward, 0.5), moveLinesByFlow(second, backward, 0.5)};
     return {celTowardMiddle(first, forward), celTowardMiddle(second, backward)};
 }
 
@@ -165,7 +165,7 @@ MotionSettings calibrateMotion(const std::vector<cv::Mat> &drawings, DrawingMode
             const size_t i = checked[k];
             const cv::Mat &target = drawings[i + 1];
             if (mode == DrawingMode::Scan) {
-                // Line art uses the first splat only.
+                // Line art uses the first drawing moved only.
                 scores[0] += chamferTerms(aligner.firstTowardMiddle(drawings[i], drawings[i + 2]), target, kLineThreshold).chamfer();
                 continue;
             }
@@ -196,7 +196,7 @@ MotionSettings calibrateMotion(const std::vector<cv::Mat> &drawings, DrawingMode
 cv::Mat MotionAligner::firstTowardMiddle(const cv::Mat &first, const cv::Mat &second)
 {
     const cv::Mat forward = flow(first, second);
-    return m_mode == DrawingMode::Scan ? splatInkByFlow(first, forward, 0.5) : celTowardMiddle(first, forward);
+    return m_mode == DrawingMode::Scan ? moveLinesByFlow(first, forward, 0.5) : celTowardMiddle(first, forward);
 }
 
 cv::Mat warpByFlow(const cv::Mat &image, const cv::Mat &flow, double fraction)
@@ -215,46 +215,87 @@ cv::Mat warpByFlow(const cv::Mat &image, const cv::Mat &flow, double fraction)
     return out;
 }
 
-cv::Mat splatInkByFlow(const cv::Mat &image, const cv::Mat &flow, double fraction)
+cv::Mat moveLinesByFlow(const cv::Mat &image, const cv::Mat &flow, double fraction)
 {
     CV_Assert(image.type() == CV_32FC3 && flow.type() == CV_32FC2 && flow.size() == image.size());
-    // Ink = 1 − value; the result keeps, per pixel, the most ink that lands there.
-    cv::Mat ink(image.size(), CV_32FC3, cv::Scalar::all(0));
-    constexpr float kMinimumInk = 1.0f / 255.0f;
-    constexpr float kMinimumCover = 0.2f;
     const int W = image.cols, H = image.rows;
     const float k = float(fraction);
+
+    // 1. Where each pixel lands: every destination remembers the source that
+    //    reached it, the darkest where several did (ink covers paper).
+    cv::Mat source(image.size(), CV_32FC2, cv::Scalar::all(0));
+    cv::Mat landed(image.size(), CV_32F, cv::Scalar::all(0));
+    cv::Mat darkness(image.size(), CV_32F, cv::Scalar::all(-1));
     for (int y = 0; y < H; ++y) {
         const cv::Vec3f *src = image.ptr<cv::Vec3f>(y);
         const cv::Vec2f *f = flow.ptr<cv::Vec2f>(y);
         for (int x = 0; x < W; ++x) {
-            const cv::Vec3f v = src[x];
-            const cv::Vec3f a(1.f - v[0], 1.f - v[1], 1.f - v[2]);
-            if (std::max({a[0], a[1], a[2]}) < kMinimumInk)
+            const int tx = int(std::floor(float(x) + k * f[x][0] + 0.5f));
+            const int ty = int(std::floor(float(y) + k * f[x][1] + 0.5f));
+            if (tx < 0 || tx >= W || ty < 0 || ty >= H)
                 continue;
-            const float tx = float(x) + k * f[x][0], ty = float(y) + k * f[x][1];
-            const int x0 = int(std::floor(tx)), y0 = int(std::floor(ty));
-            for (int dy = 0; dy <= 1; ++dy) {
-                const int yy = y0 + dy;
-                if (yy < 0 || yy >= H)
-                    continue;
-                const float wy = 1.f - std::abs(ty - float(yy));
-                cv::Vec3f *row = ink.ptr<cv::Vec3f>(yy);
-                for (int dx = 0; dx <= 1; ++dx) {
-                    const int xx = x0 + dx;
-                    if (xx < 0 || xx >= W)
-                        continue;
-                    const float wx = 1.f - std::abs(tx - float(xx));
-                    if (wx * wy <= kMinimumCover)
-                        continue;
-                    for (int c = 0; c < 3; ++c)
-                        row[xx][c] = std::max(row[xx][c], a[c]);
-                }
+            const float dark = 1.f - (0.299f * src[x][0] + 0.587f * src[x][1] + 0.114f * src[x][2]);
+            float &best = darkness.at<float>(ty, tx);
+            if (dark > best) {
+                best = dark;
+                source.at<cv::Vec2f>(ty, tx) = cv::Vec2f(float(x), float(y));
+                landed.at<float>(ty, tx) = 1.f;
             }
         }
     }
-    cv::Mat out;
-    cv::subtract(cv::Scalar::all(1.0), ink, out);
+
+    // 2. Destinations nothing reached (where the flow stretches a line, or
+    //    uncovers paper) take the mean source of their neighbours, from the
+    //    nearest ring that has any: normalised convolution, widening to
+    //    σ = 4 px. Gaps a stretch leaves are a pixel or two wide; what is
+    //    left wider is uncovered paper and stays white (filling it from
+    //    further, up to 32 px, changed no score in tools/quality-lab and
+    //    cost more time than the rest of the move).
+    cv::Mat filled = landed.clone();
+    for (double sigma = 1; sigma <= 4 && cv::countNonZero(filled) < int(filled.total()); sigma *= 2) {
+        cv::Mat weight, landedSource, weightedSource;
+        cv::GaussianBlur(landed, weight, cv::Size(), sigma);
+        cv::merge(std::vector<cv::Mat>{landed, landed}, landedSource);
+        cv::GaussianBlur(source.mul(landedSource), weightedSource, cv::Size(), sigma);
+        for (int y = 0; y < H; ++y) {
+            float *done = filled.ptr<float>(y);
+            const float *w = weight.ptr<float>(y);
+            const cv::Vec2f *ws = weightedSource.ptr<cv::Vec2f>(y);
+            cv::Vec2f *s = source.ptr<cv::Vec2f>(y);
+            for (int x = 0; x < W; ++x) {
+                if (done[x] > 0 || w[x] <= 1e-3f)
+                    continue;
+                s[x] = ws[x] / w[x];
+                done[x] = 1.f;
+            }
+        }
+    }
+
+    // 3. Sample the drawing there (nearest pixel: lines keep their weight
+    //    and their pixels' values), and keep what is sampled only where the
+    //    sampled pixel's own motion brings it to within kMaxMiss of the
+    //    destination. That keeps the stretched line continuous and drops
+    //    the ghost a hole would otherwise sample where a moving line was.
+    constexpr float kMaxMiss = 2.0f;
+    cv::Mat sampledFlow;
+    cv::remap(flow, sampledFlow, source, cv::noArray(), cv::INTER_LINEAR, cv::BORDER_REPLICATE);
+    cv::Mat out(image.size(), CV_32FC3, cv::Scalar::all(1.0));
+    for (int y = 0; y < H; ++y) {
+        const float *done = filled.ptr<float>(y);
+        const cv::Vec2f *s = source.ptr<cv::Vec2f>(y);
+        const cv::Vec2f *sf = sampledFlow.ptr<cv::Vec2f>(y);
+        cv::Vec3f *o = out.ptr<cv::Vec3f>(y);
+        for (int x = 0; x < W; ++x) {
+            if (done[x] <= 0)
+                continue;
+            const float dx = s[x][0] + k * sf[x][0] - float(x), dy = s[x][1] + k * sf[x][1] - float(y);
+            if (dx * dx + dy * dy > kMaxMiss * kMaxMiss)
+                continue;
+            const int sx = int(std::floor(s[x][0] + 0.5f)), sy = int(std::floor(s[x][1] + 0.5f));
+            if (sx >= 0 && sx < W && sy >= 0 && sy < H)
+                o[x] = image.at<cv::Vec3f>(sy, sx);
+        }
+    }
     return out;
 }
 

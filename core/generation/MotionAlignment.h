@@ -6,12 +6,12 @@
 // the paper's presets feed the raw drawings.
 //
 // How a drawing is moved depends on what it is:
-// - Line art (scan mode) is forward-splatted: every ink pixel travels along
-//   the flow measured at that pixel. Backward warping samples the flow at
-//   the destination, which for a limb that moves further than its own width
+// - Line art (scan mode) is warped forward: every pixel travels along the
+//   flow measured at that pixel. Backward warping samples the flow at the
+//   destination, which for a limb that moves further than its own width
 //   is the flow of the paper beside it, and smears or doubles the line.
-//   Splatting moves lines without stretching them, and paper stays exactly
-//   white where no ink lands.
+//   Moving each pixel by its own flow keeps lines at their weight, and
+//   paper stays exactly white where no line lands.
 // - Painted cels (cel mode) are backward-warped (cv::remap): fills must stay
 //   closed, and a colour average of the two warps is the better estimate.
 //
@@ -44,7 +44,7 @@ struct MotionSettings {
     // blend of the optical-flow inbetween and the cross-fade. Where the flow
     // is unsure, the blend's errors partly cancel (PSNR), and a per-cut
     // share measured better than either end on ../shared/data
-    // (docs/quality.md). Line art is always moved whole (splatting).
+    // (docs/quality.md). Line art is always moved whole (moveLinesByFlow).
     double warpShare = 1.0;
 };
 
@@ -102,12 +102,16 @@ MotionSettings calibrateMotion(const std::vector<cv::Mat> &drawings, DrawingMode
 // `image` sampled at x − fraction·flow(x); white outside (backward warp).
 cv::Mat warpByFlow(const cv::Mat &image, const cv::Mat &flow, double fraction);
 
-// Forward splat of the ink of `image` (1 − value, per channel) along
-// fraction·flow(p) from each pixel p; each ink pixel lands on the up to four
-// pixels around its destination that it covers by more than a fifth
-// (bilinear weight), and where several land the darkest wins. Paper that
-// receives no ink stays white.
-cv::Mat splatInkByFlow(const cv::Mat &image, const cv::Mat &flow, double fraction);
+// Line art moved forward along fraction·flow(p) from each pixel p: each
+// destination takes the pixel that lands on it (the darkest, where several
+// do). Destinations that nothing reaches, because the flow stretches a
+// line or uncovers paper, take the mean source of their nearest landed
+// neighbours, and keep that source's value only if its own motion brings
+// it to within 2 px of them: stretched lines stay continuous (splatting
+// the ink pixels alone left them dotted), and no ghost is left where a
+// line moved away. Values are copied, never blended, so lines keep their
+// darkness and weight; what nothing reaches is white.
+cv::Mat moveLinesByFlow(const cv::Mat &image, const cv::Mat &flow, double fraction);
 
 // Returns near-white paper to white and keeps lines as dark as the inputs:
 // grey values above `paperLevel` become 1, darker ones are stretched so that

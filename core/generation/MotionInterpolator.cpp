@@ -11,7 +11,7 @@ MotionInterpolator MotionInterpolator::forCut(const std::vector<cv::Mat> &drawin
 
 cv::Mat MotionInterpolator::interpolate(const cv::Mat &first, const cv::Mat &second)
 {
-    // Line art: averaging two splats doubles every line the flow does not
+    // Line art: averaging two moved drawings doubles every line the flow does not
     // align exactly, so the first drawing alone is moved (MotionAlignment.h).
     if (m_aligner.mode() == DrawingMode::Scan)
         return m_aligner.firstTowardMiddle(first, second);

@@ -1,8 +1,8 @@
 #pragma once
 // Inbetweens from motion alone, with no network and no training: each pair
 // moved to the middle along optical flow exactly as the aligned presets move
-// it before their network (line art: the first drawing's ink splatted
-// halfway; cels: the mean of both drawings warped halfway, blended with the
+// it before their network (line art: the first drawing's lines moved
+// halfway forward; cels: the mean of both drawings warped halfway, blended with the
 // cross-fade by the motion's warp share). This is what those presets
 // generate when their network's correction is not used, so a cut gets it
 // in seconds, before (or instead of) training.

@@ -25,8 +25,8 @@ struct NetworkConfig {
     bool residual = false;
     // With `residual`: correct the first input instead of the mean. Used for
     // line art with motion-aligned inputs, where the first input is a clean
-    // splatted drawing and the mean of two splats would double every line
-    // the flow does not align exactly.
+    // drawing moved forward along the flow and the mean of two would double
+    // every line the flow does not align exactly.
     bool residualFromFirst = false;
 };
 

@@ -268,8 +268,8 @@ Status runTraining(const TrainingRequest &request, TrainingControl &control, con
                                                   .arg(imageSize.width).arg(imageSize.height)));
             settings = info.settings; // a resumed run keeps its own settings
         } else if (settings.alignInputs && settings.network.residual) {
-            // Line art is aligned by splatting (MotionAlignment.h): correct the
-            // first splat rather than the doubled mean of both.
+            // Line art is moved forward (MotionAlignment.h): correct the first
+            // moved drawing rather than the doubled mean of both.
             settings.network.residualFromFirst = settings.mode == DrawingMode::Scan;
         }
         if (!resumeFrom && settings.alignInputs) {

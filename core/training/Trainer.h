@@ -113,7 +113,11 @@ RefinementCheck checkRefinement(InbetweenNet &net, const std::vector<cv::Mat> &i
 // triplet of its middle drawing, so that the drawing the check compares
 // with is never a training target. The split depends only on the number
 // of drawings, so a resumed run trains on the same triplets.
-constexpr int kMinTripletsForHeldOutCheck = 4;
+// Seven motion triplets (nine drawings) are the fewest that leave two
+// held out: a single held-out triplet accepted a colour correction that
+// then lost 0.07 dB on the real inbetweens (docs/quality.md), and a cut
+// that can spare only one trains on all of its triplets instead.
+constexpr int kMinTripletsForHeldOutCheck = 7;
 struct TripletSplit {
     std::vector<Triplet> training;
     std::vector<Triplet> heldOut;

@@ -542,12 +542,16 @@ Peak measurePeak(const Options &o, const torch::Device &device, double seconds, 
     Peak peak;
     peak.measured = true;
     // Size: where the channel count occurs in the scan preset's 1024×512
-    // crop; small layers are batched up to about 1 GFLOP a call (quick: 0.1).
+    // crop; small layers are batched up to about 1 GFLOP a call (quick: 0.1,
+    // and a 256×128 crop: on a CPU without native bf16 one full-size bf16
+    // call takes about a second, and the smoke check must stay short).
     const double target = o.quick ? 2e8 : 2e9;
+    const int cropDivisor = o.quick ? 4 : 1;
     const auto counts = tableChannelCounts();
     std::printf("\n== 1. Machine peak: 3x3 convolution c->c, stride 1, padding 1 (GFLOP/s, best of %d x %.2g s) ==\n",
                 repeats, seconds);
-    std::printf("   channels from the layer table at width 1; size = where they occur in a 1024x512 crop\n");
+    std::printf("   channels from the layer table at width 1; size = where they occur in a %dx%d crop\n", 1024 / cropDivisor,
+                512 / cropDivisor);
     std::printf("   bf16 autocast: fp32 weights, bf16 input, PrecisionScope (the network's path);\n");
     std::printf("   bf16 native: weights and input as at::kBFloat16 tensors, no autocast\n");
     std::printf("   NHWC: the input in channels-last layout (as the network runs on the CPU), else NCHW\n");
@@ -557,8 +561,8 @@ Peak measurePeak(const Options &o, const torch::Device &device, double seconds, 
         const int c = entry.first, div = entry.second; // named, not bound: lambdas below capture them
         PeakPoint p;
         p.channels = c;
-        p.height = std::max(16, 512 / div);
-        p.width = std::max(16, 1024 / div);
+        p.height = std::max(16, 512 / cropDivisor / div);
+        p.width = std::max(16, 1024 / cropDivisor / div);
         auto flops = [&] { return 2.0 * 9.0 * c * c * double(p.height) * p.width * p.batch; };
         while (flops() < target / 2 && p.batch < 64)
             p.batch *= 2;

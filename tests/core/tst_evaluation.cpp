@@ -240,6 +240,39 @@ private Q_SLOTS:
         QVERIFY(std::abs(methods[0].toObject().value(QStringLiteral("mean")).toObject().value(QStringLiteral("cd")).toDouble() - 8.6316) < 1e-3);
     }
 
+    // The default's motion alone, scored without training: a disc moving
+    // 4 px a frame, so the cut's drawings are 8 px apart and each held-out
+    // frame has the disc halfway. Moved halfway along the flow it must land
+    // closer to the real frame than repeating the drawing (4 px off) or the
+    // cross-fade (two half-grey discs); it counts as the method under test,
+    // never as the best baseline, and nothing is trained.
+    void cliMotionOnly()
+    {
+        QTemporaryDir dir;
+        test::writeCut(dir.path().toStdString(), test::movingDisc({64, 48}, 7, 4, 6));
+        const QString json = dir.filePath(QStringLiteral("report.json"));
+        QCOMPARE(test::runCli({QStringLiteral("evaluate"), dir.path(), QStringLiteral("--motion-only"), QStringLiteral("--baselines-only")}).exitCode, 2);
+        const auto r = test::runCli({QStringLiteral("evaluate"), dir.path(), QStringLiteral("--motion-only"), QStringLiteral("--json"), json,
+                                     QStringLiteral("--progress"), QStringLiteral("none")});
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+        QVERIFY2(r.out.contains(QStringLiteral("Motion alone:")), qPrintable(r.out));
+        QFile f(json);
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        const QJsonObject root = QJsonDocument::fromJson(f.readAll()).object();
+        QCOMPARE(root.value(QStringLiteral("training")).toObject().value(QStringLiteral("trained")).toBool(), false);
+        QVERIFY(!root.value(QStringLiteral("motion")).toObject().value(QStringLiteral("description")).toString().isEmpty());
+        const QJsonArray methods = root.value(QStringLiteral("methods")).toArray();
+        QCOMPARE(methods.size(), 4);
+        auto meanCd = [&](int i) { return methods[i].toObject().value(QStringLiteral("mean")).toObject().value(QStringLiteral("cd")).toDouble(); };
+        QCOMPARE(methods[0].toObject().value(QStringLiteral("name")).toString(), QStringLiteral("motion"));
+        QVERIFY(methods[0].toObject().value(QStringLiteral("is_model")).toBool());
+        QCOMPARE(methods[1].toObject().value(QStringLiteral("name")).toString(), QStringLiteral("repeat"));
+        QCOMPARE(methods[2].toObject().value(QStringLiteral("name")).toString(), QStringLiteral("cross-fade"));
+        QVERIFY2(meanCd(0) < meanCd(1) && meanCd(0) < meanCd(2),
+                 qPrintable(QStringLiteral("motion %1, repeat %2, cross-fade %3").arg(meanCd(0)).arg(meanCd(1)).arg(meanCd(2))));
+        QVERIFY(root.value(QStringLiteral("best_baseline")).toString() != QLatin1String("motion"));
+    }
+
     // The model path: train a few seconds on the cut, then score it too.
     void cliWithModel()
     {

@@ -178,30 +178,85 @@ private Q_SLOTS:
         QVERIFY2(cv::mean(diff)[0] < 0.05, qPrintable(QString::number(cv::mean(diff)[0])));
     }
 
-    // Forward splatting moves each ink pixel along the flow at that pixel.
-    // A black pixel at (2, 3) with flow (4, 2) and fraction 0.5 lands exactly
-    // on (4, 4); a grey one at (5, 1) with flow (1, 0) lands at x = 5.5 and
-    // covers (5, 1) and (6, 1) by one half each (> 1/5), so both get its ink.
-    // Every other pixel stays exactly white.
-    void splatMovesInkAlongFlow()
+    // Line art moves along the flow measured at each of its own pixels. A
+    // line two pixels wide at x = 4 (black) and x = 5 (grey 0.4), rows 2 to
+    // 13, with flow (12, 0) on its pixels and none on the paper, lands at
+    // x = 10 and 11 with fraction ½, its values copied (the grey stays 0.4).
+    // Where it was, nothing lands; the neighbours' mean source there is the
+    // line itself, whose own motion takes it 6 px away, so it is dropped and
+    // the paper is white. Every other pixel is paper that stayed put.
+    void linesMoveAlongTheirOwnFlow()
     {
-        cv::Mat image(8, 8, CV_32FC3, cv::Scalar::all(1.0));
-        image.at<cv::Vec3f>(3, 2) = cv::Vec3f(0, 0, 0);
-        image.at<cv::Vec3f>(1, 5) = cv::Vec3f(0.4f, 0.4f, 0.4f);
-        cv::Mat flow(8, 8, CV_32FC2, cv::Scalar::all(0));
-        flow.at<cv::Vec2f>(3, 2) = cv::Vec2f(4, 2);
-        flow.at<cv::Vec2f>(1, 5) = cv::Vec2f(1, 0);
-        const cv::Mat out = splatInkByFlow(image, flow, 0.5);
-        for (int y = 0; y < 8; ++y) {
-            for (int x = 0; x < 8; ++x) {
+        cv::Mat image(16, 24, CV_32FC3, cv::Scalar::all(1.0));
+        cv::Mat flow(16, 24, CV_32FC2, cv::Scalar::all(0));
+        for (int y = 2; y <= 13; ++y) {
+            image.at<cv::Vec3f>(y, 4) = cv::Vec3f(0, 0, 0);
+            image.at<cv::Vec3f>(y, 5) = cv::Vec3f(0.4f, 0.4f, 0.4f);
+            flow.at<cv::Vec2f>(y, 4) = flow.at<cv::Vec2f>(y, 5) = cv::Vec2f(12, 0);
+        }
+        const cv::Mat out = moveLinesByFlow(image, flow, 0.5);
+        for (int y = 0; y < 16; ++y) {
+            for (int x = 0; x < 24; ++x) {
                 float expected = 1.0f;
-                if (x == 4 && y == 4)
+                if (y >= 2 && y <= 13 && x == 10)
                     expected = 0.0f;
-                if (y == 1 && (x == 5 || x == 6))
+                if (y >= 2 && y <= 13 && x == 11)
                     expected = 0.4f;
                 QCOMPARE(out.at<cv::Vec3f>(y, x)[1], expected);
             }
         }
+    }
+
+    // A flow that stretches a line leaves destinations nothing reaches
+    // between the ones its pixels land on. Flow (2(x − 4), 0) everywhere
+    // sends x to 2x − 4 at fraction ½: the line on rows 7 and 8 from x = 4
+    // to 15 lands on every second pixel from 4 to 26. Each pixel between
+    // takes the mean source of its neighbours, x + ½ on the line, whose own
+    // motion lands it exactly there: the line comes out unbroken from 4 to
+    // 26 and no thicker (rows 6 and 9 stay paper).
+    void stretchedLinesStayContinuous()
+    {
+        cv::Mat image(16, 48, CV_32FC3, cv::Scalar::all(1.0));
+        cv::Mat flow(16, 48, CV_32FC2);
+        for (int y = 0; y < 16; ++y)
+            for (int x = 0; x < 48; ++x)
+                flow.at<cv::Vec2f>(y, x) = cv::Vec2f(2.0f * float(x - 4), 0);
+        for (int x = 4; x <= 15; ++x)
+            image.at<cv::Vec3f>(7, x) = image.at<cv::Vec3f>(8, x) = cv::Vec3f(0, 0, 0);
+        const cv::Mat out = moveLinesByFlow(image, flow, 0.5);
+        for (int x = 4; x <= 26; ++x)
+            for (int y : {7, 8})
+                QVERIFY2(out.at<cv::Vec3f>(y, x)[0] == 0.0f, qPrintable(QStringLiteral("gap at (%1, %2)").arg(x).arg(y)));
+        for (int x = 0; x < 48; ++x) {
+            for (int y : {0, 6, 9, 15})
+                QCOMPARE(out.at<cv::Vec3f>(y, x)[0], 1.0f);
+            // Past the line's ends, within the rounding of one pixel.
+            if (x < 3 || x > 27)
+                QCOMPARE(out.at<cv::Vec3f>(7, x)[0], 1.0f);
+        }
+    }
+
+    // Where two pixels land on one destination the darker wins (grey 0.2
+    // over grey 0.5 over paper), where they came from is paper again, and
+    // a pixel moved outside the drawing is dropped.
+    void movedLinesKeepTheDarkestAndDropWhatLeaves()
+    {
+        cv::Mat image(3, 16, CV_32FC3, cv::Scalar::all(1.0));
+        image.at<cv::Vec3f>(1, 0) = cv::Vec3f(0.5f, 0.5f, 0.5f);
+        image.at<cv::Vec3f>(1, 12) = cv::Vec3f(0.2f, 0.2f, 0.2f);
+        image.at<cv::Vec3f>(2, 15) = cv::Vec3f(0, 0, 0);
+        cv::Mat flow(3, 16, CV_32FC2, cv::Scalar::all(0));
+        flow.at<cv::Vec2f>(1, 0) = cv::Vec2f(12, 0);   // (0, 1) → (6, 1)
+        flow.at<cv::Vec2f>(1, 12) = cv::Vec2f(-12, 0); // (12, 1) → (6, 1)
+        flow.at<cv::Vec2f>(2, 15) = cv::Vec2f(30, 0);  // leaves the drawing
+        const cv::Mat out = moveLinesByFlow(image, flow, 0.5);
+        QCOMPARE(out.at<cv::Vec3f>(1, 6)[0], 0.2f);
+        QCOMPARE(out.at<cv::Vec3f>(1, 0)[0], 1.0f);
+        QCOMPARE(out.at<cv::Vec3f>(1, 12)[0], 1.0f);
+        QCOMPARE(out.at<cv::Vec3f>(2, 15)[0], 1.0f);
+        double darkest = 1;
+        cv::minMaxLoc(out.reshape(1), &darkest);
+        QCOMPARE(float(darkest), 0.2f);
     }
 
     // Inbetweens from motion alone. Held drawings: line art returns the
@@ -324,25 +379,6 @@ private Q_SLOTS:
         cv::Mat mean;
         cv::addWeighted(pair.first, 0.5, pair.second, 0.5, 0.0, mean);
         QVERIFY(cv::norm(mean, fading[2], cv::NORM_INF) < 0.02);
-    }
-
-    // Where two ink pixels land on one pixel the darker wins (no sum past
-    // black), and ink moved outside the drawing is dropped.
-    void splatKeepsDarkestAndDropsOutside()
-    {
-        cv::Mat image(4, 4, CV_32FC3, cv::Scalar::all(1.0));
-        image.at<cv::Vec3f>(0, 0) = cv::Vec3f(0.5f, 0.5f, 0.5f);
-        image.at<cv::Vec3f>(0, 2) = cv::Vec3f(0.2f, 0.2f, 0.2f);
-        image.at<cv::Vec3f>(3, 3) = cv::Vec3f(0, 0, 0);
-        cv::Mat flow(4, 4, CV_32FC2, cv::Scalar::all(0));
-        flow.at<cv::Vec2f>(0, 0) = cv::Vec2f(2, 0); // (0,0) → (1,0)
-        flow.at<cv::Vec2f>(0, 2) = cv::Vec2f(-2, 0); // (2,0) → (1,0)
-        flow.at<cv::Vec2f>(3, 3) = cv::Vec2f(10, 0); // leaves the drawing
-        const cv::Mat out = splatInkByFlow(image, flow, 0.5);
-        QCOMPARE(out.at<cv::Vec3f>(0, 1)[0], 0.2f);
-        QCOMPARE(out.at<cv::Vec3f>(0, 0)[0], 1.0f);
-        QCOMPARE(out.at<cv::Vec3f>(0, 2)[0], 1.0f);
-        QCOMPARE(out.at<cv::Vec3f>(3, 3)[0], 1.0f);
     }
 };
 

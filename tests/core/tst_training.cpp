@@ -339,7 +339,8 @@ private Q_SLOTS:
 
     // Which triplets the check holds out, worked out by hand from the rule
     // "every fourth motion triplet from the third, with the identity
-    // triplet of its middle drawing, once there are four motion triplets".
+    // triplet of its middle drawing, once there are seven motion triplets"
+    // (the fewest that leave two held out).
     void heldOutTripletsForTheRefinementCheck()
     {
         auto same = [](const Triplet &a, const Triplet &b) { return a.first == b.first && a.middle == b.middle && a.last == b.last; };
@@ -350,16 +351,24 @@ private Q_SLOTS:
         TripletSplit five = splitForRefinementCheck(paperTriplets(5));
         QVERIFY(five.heldOut.empty());
         QCOMPARE(five.training.size(), size_t(3 + 5));
-        // 6 drawings: (2,3,4) is held out with (3,3,3).
-        TripletSplit six = splitForRefinementCheck(paperTriplets(6));
-        QCOMPARE(six.heldOut.size(), size_t(1));
-        QVERIFY(same(six.heldOut[0], {2, 3, 4}));
-        QCOMPARE(six.training.size(), size_t(4 + 6 - 2));
-        QVERIFY(!contains(six.training, {2, 3, 4}));
-        QVERIFY(!contains(six.training, {3, 3, 3}));
-        QVERIFY(contains(six.training, {1, 2, 3}));
-        QVERIFY(contains(six.training, {3, 4, 5}));
-        QVERIFY(contains(six.training, {4, 4, 4}));
+        // 8 drawings: 6 motion triplets would leave one held out, which is
+        // too weak a check; everything trains.
+        TripletSplit eight = splitForRefinementCheck(paperTriplets(8));
+        QVERIFY(eight.heldOut.empty());
+        QCOMPARE(eight.training.size(), size_t(6 + 8));
+        // 9 drawings: (2,3,4) and (6,7,8) are held out with (3,3,3) and (7,7,7).
+        TripletSplit nine = splitForRefinementCheck(paperTriplets(9));
+        QCOMPARE(nine.heldOut.size(), size_t(2));
+        QVERIFY(same(nine.heldOut[0], {2, 3, 4}));
+        QVERIFY(same(nine.heldOut[1], {6, 7, 8}));
+        QCOMPARE(nine.training.size(), size_t(7 + 9 - 4));
+        QVERIFY(!contains(nine.training, {2, 3, 4}));
+        QVERIFY(!contains(nine.training, {3, 3, 3}));
+        QVERIFY(!contains(nine.training, {7, 7, 7}));
+        QVERIFY(contains(nine.training, {1, 2, 3}));
+        QVERIFY(contains(nine.training, {3, 4, 5}));
+        QVERIFY(contains(nine.training, {4, 4, 4}));
+        QVERIFY(contains(nine.training, {8, 8, 8}));
         // 14 drawings: 12 motion triplets, three held out.
         TripletSplit fourteen = splitForRefinementCheck(paperTriplets(14));
         QCOMPARE(fourteen.heldOut.size(), size_t(3));
