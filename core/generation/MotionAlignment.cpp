@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace ib {
 
@@ -220,12 +221,15 @@ cv::Mat moveLinesByFlow(const cv::Mat &image, const cv::Mat &flow, double fracti
     CV_Assert(image.type() == CV_32FC3 && flow.type() == CV_32FC2 && flow.size() == image.size());
     const int W = image.cols, H = image.rows;
     const float k = float(fraction);
+    cv::Mat out(image.size(), CV_32FC3, cv::Scalar::all(1.0));
 
-    // 1. Where each pixel lands: every destination remembers the source that
-    //    reached it, the darkest where several did (ink covers paper).
+    // 1. Where each pixel lands: every destination takes the source that
+    //    reached it, the darkest where several did (ink covers paper). Its
+    //    value is copied, never blended: lines keep their weight and
+    //    darkness.
+    constexpr float kNothingLanded = -1.f; // below any pixel's darkness
+    cv::Mat darkness(image.size(), CV_32F, cv::Scalar::all(kNothingLanded));
     cv::Mat source(image.size(), CV_32FC2, cv::Scalar::all(0));
-    cv::Mat landed(image.size(), CV_32F, cv::Scalar::all(0));
-    cv::Mat darkness(image.size(), CV_32F, cv::Scalar::all(-1));
     for (int y = 0; y < H; ++y) {
         const cv::Vec3f *src = image.ptr<cv::Vec3f>(y);
         const cv::Vec2f *f = flow.ptr<cv::Vec2f>(y);
@@ -238,62 +242,82 @@ cv::Mat moveLinesByFlow(const cv::Mat &image, const cv::Mat &flow, double fracti
             float &best = darkness.at<float>(ty, tx);
             if (dark > best) {
                 best = dark;
+                out.at<cv::Vec3f>(ty, tx) = src[x];
                 source.at<cv::Vec2f>(ty, tx) = cv::Vec2f(float(x), float(y));
-                landed.at<float>(ty, tx) = 1.f;
             }
         }
     }
 
     // 2. Destinations nothing reached (where the flow stretches a line, or
-    //    uncovers paper) take the mean source of their neighbours, from the
-    //    nearest ring that has any: normalised convolution, widening to
-    //    σ = 4 px. Gaps a stretch leaves are a pixel or two wide; what is
-    //    left wider is uncovered paper and stays white (filling it from
-    //    further, up to 32 px, changed no score in tools/quality-lab and
-    //    cost more time than the rest of the move).
-    cv::Mat filled = landed.clone();
-    for (double sigma = 1; sigma <= 4 && cv::countNonZero(filled) < int(filled.total()); sigma *= 2) {
-        cv::Mat weight, landedSource, weightedSource;
-        cv::GaussianBlur(landed, weight, cv::Size(), sigma);
-        cv::merge(std::vector<cv::Mat>{landed, landed}, landedSource);
-        cv::GaussianBlur(source.mul(landedSource), weightedSource, cv::Size(), sigma);
-        for (int y = 0; y < H; ++y) {
-            float *done = filled.ptr<float>(y);
-            const float *w = weight.ptr<float>(y);
-            const cv::Vec2f *ws = weightedSource.ptr<cv::Vec2f>(y);
-            cv::Vec2f *s = source.ptr<cv::Vec2f>(y);
-            for (int x = 0; x < W; ++x) {
-                if (done[x] > 0 || w[x] <= 1e-3f)
-                    continue;
-                s[x] = ws[x] / w[x];
-                done[x] = 1.f;
-            }
-        }
-    }
-
-    // 3. Sample the drawing there (nearest pixel: lines keep their weight
-    //    and their pixels' values), and keep what is sampled only where the
-    //    sampled pixel's own motion brings it to within kMaxMiss of the
-    //    destination. That keeps the stretched line continuous and drops
-    //    the ghost a hole would otherwise sample where a moving line was.
+    //    uncovers paper) take the Gaussian-weighted mean source of their
+    //    landed neighbours, σ = 1 px, else 2, else 4: a normalised
+    //    convolution, evaluated at the holes only. Gaps a stretch leaves are
+    //    a pixel or two wide; what is left wider is uncovered paper and stays
+    //    white (filling from further, up to 32 px, changed no score in
+    //    tools/quality-lab). The value there is kept only where the sampled
+    //    pixel's own motion brings it to within kMaxMiss of the destination:
+    //    that keeps a stretched line continuous and drops the ghost a hole
+    //    would otherwise copy from where a moving line was.
     constexpr float kMaxMiss = 2.0f;
-    cv::Mat sampledFlow;
-    cv::remap(flow, sampledFlow, source, cv::noArray(), cv::INTER_LINEAR, cv::BORDER_REPLICATE);
-    cv::Mat out(image.size(), CV_32FC3, cv::Scalar::all(1.0));
+    struct Kernel {
+        int radius;
+        std::vector<double> weights; // (2r+1)², row by row
+        double sum = 0;
+    };
+    std::vector<Kernel> kernels;
+    for (int sigma : {1, 2, 4}) {
+        Kernel kernel{3 * sigma, {}};
+        for (int dy = -kernel.radius; dy <= kernel.radius; ++dy)
+            for (int dx = -kernel.radius; dx <= kernel.radius; ++dx) {
+                kernel.weights.push_back(std::exp(-double(dx * dx + dy * dy) / (2.0 * sigma * sigma)));
+                kernel.sum += kernel.weights.back();
+            }
+        kernels.push_back(std::move(kernel));
+    }
+    auto flowAt = [&](float x, float y) { // bilinear, inside the drawing
+        x = std::min(std::max(x, 0.f), float(W - 1));
+        y = std::min(std::max(y, 0.f), float(H - 1));
+        const int x0 = int(x), y0 = int(y);
+        const int x1 = std::min(x0 + 1, W - 1), y1 = std::min(y0 + 1, H - 1);
+        const float ax = x - float(x0), ay = y - float(y0);
+        const cv::Vec2f top = flow.at<cv::Vec2f>(y0, x0) * (1 - ax) + flow.at<cv::Vec2f>(y0, x1) * ax;
+        const cv::Vec2f bottom = flow.at<cv::Vec2f>(y1, x0) * (1 - ax) + flow.at<cv::Vec2f>(y1, x1) * ax;
+        return top * (1 - ay) + bottom * ay;
+    };
     for (int y = 0; y < H; ++y) {
-        const float *done = filled.ptr<float>(y);
-        const cv::Vec2f *s = source.ptr<cv::Vec2f>(y);
-        const cv::Vec2f *sf = sampledFlow.ptr<cv::Vec2f>(y);
-        cv::Vec3f *o = out.ptr<cv::Vec3f>(y);
+        const float *landedRow = darkness.ptr<float>(y);
         for (int x = 0; x < W; ++x) {
-            if (done[x] <= 0)
+            if (landedRow[x] > kNothingLanded)
                 continue;
-            const float dx = s[x][0] + k * sf[x][0] - float(x), dy = s[x][1] + k * sf[x][1] - float(y);
-            if (dx * dx + dy * dy > kMaxMiss * kMaxMiss)
-                continue;
-            const int sx = int(std::floor(s[x][0] + 0.5f)), sy = int(std::floor(s[x][1] + 0.5f));
-            if (sx >= 0 && sx < W && sy >= 0 && sy < H)
-                o[x] = image.at<cv::Vec3f>(sy, sx);
+            for (const Kernel &kernel : kernels) {
+                const int r = kernel.radius;
+                double weight = 0, sx = 0, sy = 0;
+                for (int dy = -r; dy <= r; ++dy) {
+                    const int yy = y + dy;
+                    if (yy < 0 || yy >= H)
+                        continue;
+                    const float *d = darkness.ptr<float>(yy);
+                    const cv::Vec2f *s = source.ptr<cv::Vec2f>(yy);
+                    const double *g = &kernel.weights[size_t((dy + r) * (2 * r + 1))];
+                    for (int dx = -r; dx <= r; ++dx) {
+                        const int xx = x + dx;
+                        if (xx < 0 || xx >= W || d[xx] <= kNothingLanded)
+                            continue;
+                        weight += g[dx + r];
+                        sx += g[dx + r] * s[xx][0];
+                        sy += g[dx + r] * s[xx][1];
+                    }
+                }
+                if (weight <= 1e-3 * kernel.sum)
+                    continue; // nothing landed near enough: try wider
+                const float px = float(sx / weight), py = float(sy / weight);
+                const cv::Vec2f f = flowAt(px, py);
+                const float mx = px + k * f[0] - float(x), my = py + k * f[1] - float(y);
+                const int nx = int(std::floor(px + 0.5f)), ny = int(std::floor(py + 0.5f));
+                if (mx * mx + my * my <= kMaxMiss * kMaxMiss && nx >= 0 && nx < W && ny >= 0 && ny < H)
+                    out.at<cv::Vec3f>(y, x) = image.at<cv::Vec3f>(ny, nx);
+                break;
+            }
         }
     }
     return out;
