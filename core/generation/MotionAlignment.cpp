@@ -166,7 +166,7 @@ MotionSettings calibrateMotion(const std::vector<cv::Mat> &drawings, DrawingMode
             const size_t i = checked[k];
             const cv::Mat &target = drawings[i + 1];
             if (mode == DrawingMode::Scan) {
-                // Line art uses the first drawing moved only.
+                // Line art is judged on the first drawing moved alone.
                 scores[0] += chamferTerms(aligner.firstTowardMiddle(drawings[i], drawings[i + 2]), target, kLineThreshold).chamfer();
                 continue;
             }
