@@ -17,6 +17,15 @@ SRC=$(cd "$(dirname "$0")/.." && pwd)
 BUILD=${BUILD:-$SRC/build-gui}
 [ -f "$BUILD/build.ninja" ] || cmake -S "$SRC" -B "$BUILD" -G Ninja
 ninja -C "$BUILD" -j1 gui-screenshots
+# Without a Japanese font Qt draws every kana and kanji as a box.
+case " $* " in
+*" --language ja "*)
+    if [ -z "$(fc-list :lang=ja 2>/dev/null)" ]; then
+        echo "screenshots.sh: no Japanese font installed (apt-get install fonts-noto-cjk)" >&2
+        exit 1
+    fi
+    ;;
+esac
 OUT=$(mktemp -d)
 # A fresh data folder, so the sample cut's project (model, generated frames)
 # starts empty and the pictures do not depend on earlier runs.
