@@ -258,6 +258,12 @@ for f in "$first" "$second"; do
 done
 say "task 1 stopped at iteration ${checkpoints[0]}; task 2 checkpointed at ${checkpoints[1]} and requeued itself"
 scontrol requeue "${JOB}_1" || fail "scontrol requeue failed"
+# slurmd revoked task 1's credential when it was killed, and compares
+# credentials by the second: a relaunch credential issued within the same
+# second counts as revoked ("Job N already killed, do not launch batch
+# job"), the relaunch exits 1 at once and the task never finishes. Let a
+# second pass before releasing it.
+sleep 1.5
 # Slurm holds a requeued job for a while (BeginTime); release both now.
 scontrol update JobId="${JOB}_1" StartTime=now >/dev/null 2>&1
 scontrol update JobId="${JOB}_2" StartTime=now >/dev/null 2>&1
