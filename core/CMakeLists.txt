@@ -19,7 +19,7 @@ add_library(core STATIC
     training/Checkpoint.h training/Checkpoint.cpp
     training/ThreadTuner.h training/ThreadTuner.cpp
     training/Trainer.h training/Trainer.cpp
-    generation/Interpolator.h
+    generation/Interpolator.h generation/Interpolator.cpp
     generation/NetworkInterpolator.h generation/NetworkInterpolator.cpp
     generation/Generation.h generation/Generation.cpp
     generation/MotionAlignment.h generation/MotionAlignment.cpp

@@ -1256,7 +1256,7 @@ void MainWindow::updateActions()
     action(QStringLiteral("startOver"))->setEnabled(open && hasModel() && !m_training->running() && !busy);
     const QString how = !open ? tr("Open a cut first")
                         : hasModel() ? tr("With the model trained on this cut")
-                                     : tr("No model yet: the drawings moved to the middle along optical flow (training adds the network's correction)");
+                                     : tr("No model yet: the drawings moved along optical flow (training adds the network's correction)");
     for (const char *name : {"generate2", "generate4"})
         action(QLatin1String(name))->setToolTip(action(QLatin1String(name))->text().remove(QLatin1Char('&')) + QStringLiteral(" — ") + how);
 }
@@ -1430,7 +1430,7 @@ void MainWindow::generate(int factor)
     if (fromModel)
         setStatus(tr("Generating ×%1 with the model saved at %2").arg(factor).arg(QFileInfo(s.checkpointPath).lastModified().toString(Qt::TextDate)));
     else
-        setStatus(tr("Generating ×%1 from motion alone (no model yet): the drawings moved to the middle along optical flow").arg(factor));
+        setStatus(tr("Generating ×%1 from motion alone (no model yet): the drawings moved along optical flow").arg(factor));
 }
 
 void MainWindow::cancelGeneration() { m_generation->cancel(); }

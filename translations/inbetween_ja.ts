@@ -848,10 +848,6 @@ Run &apos;inbetween COMMAND --help&apos; for the options of a command.</source>
         <translation>モデルをランダムな重みではなく FILE（同じプリセットのモデル）の重みから始めます。</translation>
     </message>
     <message>
-        <source>No model: move the drawings to the middle along optical flow, as the aligned presets do before their network (seconds, no training).</source>
-        <translation>モデルを使わず、aligned 系プリセットがネットワークの前に行うのと同じく、オプティカルフローに沿って絵を中間位置へ移動します（学習なし、数秒）。</translation>
-    </message>
-    <message>
         <source>With --motion-only: auto, scan (line drawings) or cel (painted); default auto.</source>
         <translation>--motion-only のとき：auto、scan（線画）、cel（彩色済み）のいずれか。既定は auto。</translation>
     </message>
@@ -886,6 +882,10 @@ Run &apos;inbetween COMMAND --help&apos; for the options of a command.</source>
     <message>
         <source>Motion alone: %1 (not trained, --motion-only)</source>
         <translation>動きだけ：%1（学習なし、--motion-only）</translation>
+    </message>
+    <message>
+        <source>No model: move the drawings along optical flow to each inbetween&apos;s place, as the aligned presets do before their network (seconds, no training).</source>
+        <translation>モデルを使わず、aligned 系プリセットがネットワークの前に行うのと同じく、オプティカルフローに沿って絵を各中割りの位置へ移動します（学習なし、数秒）。</translation>
     </message>
 </context>
 <context>
@@ -2431,19 +2431,19 @@ Run &apos;inbetween COMMAND --help&apos; for the options of a command.</source>
         <source>With the model trained on this cut</source>
         <translation>このカットで学習したモデルで生成</translation>
     </message>
-    <message>
-        <source>No model yet: the drawings moved to the middle along optical flow (training adds the network&apos;s correction)</source>
-        <translation>モデルはまだありません：オプティカルフローに沿って絵を中間位置へ移動します（学習するとネットワークの補正が加わります）</translation>
-    </message>
-    <message>
-        <source>Generating ×%1 from motion alone (no model yet): the drawings moved to the middle along optical flow</source>
-        <translation>動きだけから ×%1 を生成しています（モデルなし）：オプティカルフローに沿って絵を中間位置へ移動</translation>
-    </message>
     <message numerus="yes">
         <source>Generated ×%1 %3: %n frame(s) in %2</source>
         <translation>
             <numerusform>×%1 を生成しました（%3）: %n フレーム、%2</numerusform>
         </translation>
+    </message>
+    <message>
+        <source>No model yet: the drawings moved along optical flow (training adds the network&apos;s correction)</source>
+        <translation>モデルはまだありません：オプティカルフローに沿って絵を移動します（学習するとネットワークの補正が加わります）</translation>
+    </message>
+    <message>
+        <source>Generating ×%1 from motion alone (no model yet): the drawings moved along optical flow</source>
+        <translation>動きだけから ×%1 を生成しています（モデルなし）：オプティカルフローに沿って絵を移動</translation>
     </message>
 </context>
 <context>

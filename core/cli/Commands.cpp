@@ -189,8 +189,8 @@ int runGenerate(const QStringList &arguments)
     const QCommandLineOption tile(QStringLiteral("tile"), TrainText::tr("Tile size in pixels for large drawings (default 1024)."), QStringLiteral("PX"), QStringLiteral("1024"));
     const QCommandLineOption progress(QStringLiteral("progress"), TrainText::tr("auto, bar, lines, json or none."), QStringLiteral("STYLE"), QStringLiteral("auto"));
     const QCommandLineOption motionOnly(QStringLiteral("motion-only"),
-                                        TrainText::tr("No model: move the drawings to the middle along optical flow, as the aligned "
-                                                      "presets do before their network (seconds, no training)."));
+                                        TrainText::tr("No model: move the drawings along optical flow to each inbetween's place, "
+                                                      "as the aligned presets do before their network (seconds, no training)."));
     const QCommandLineOption mode(QStringLiteral("mode"), TrainText::tr("With --motion-only: auto, scan (line drawings) or cel (painted); default auto."),
                                   QStringLiteral("MODE"), QStringLiteral("auto"));
     parser.addOptions({model, motionOnly, mode, out, factor, format, device, precision, threads, tile, progress});

@@ -53,6 +53,10 @@ class NamedInterpolator : public Interpolator {
 public:
     NamedInterpolator(std::unique_ptr<Interpolator> inner, std::string name) : m_inner(std::move(inner)), m_name(std::move(name)) {}
     cv::Mat interpolate(const cv::Mat &first, const cv::Mat &second) override { return m_inner->interpolate(first, second); }
+    std::vector<cv::Mat> inbetweens(const cv::Mat &first, const cv::Mat &second, int factor) override
+    {
+        return m_inner->inbetweens(first, second, factor);
+    }
     std::string name() const override { return m_name; }
 
 private:

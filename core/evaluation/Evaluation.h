@@ -7,8 +7,9 @@
 //             each frame between two cut drawings is a target at 1/2.
 //   factor 4: the cut is frames 0, 4, 8, …; the three frames between two
 //             cut drawings are targets at 1/4, 1/2, 3/4, predicted as the
-//             app generates them (SPEC.md §5: 1/4 and 3/4 come from the
-//             generated 1/2, through inbetweensForPair).
+//             app generates them, through inbetweensForPair (the network
+//             and the baselines in SPEC.md §5's order, 1/4 and 3/4 from the
+//             generated 1/2; the motion alone each from the pair itself).
 // Frames after the last cut drawing are not targets (nothing follows them);
 // cyclic sequences are not wrapped around.
 //

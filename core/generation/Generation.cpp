@@ -56,10 +56,7 @@ std::vector<cv::Mat> inbetweensForPair(Interpolator &interpolator, const cv::Mat
 {
     if (isHold(a, b))
         return std::vector<cv::Mat>(size_t(factor - 1), a.clone());
-    const cv::Mat half = interpolator.interpolate(a, b);
-    if (factor == 2)
-        return {half};
-    return {interpolator.interpolate(a, half), half, interpolator.interpolate(half, b)};
+    return interpolator.inbetweens(a, b, factor);
 }
 
 Status generateSequence(const Cut &cut, Interpolator &interpolator, const GenerationRequest &request,

@@ -2,6 +2,8 @@
 // The ×2 / ×4 generation of SPEC.md §5 and the files it writes.
 //   f_{i+1/2} = CNN(f_i, f_{i+1})
 //   f_{i+1/4} = CNN(f_i, f_{i+1/2}),  f_{i+3/4} = CNN(f_{i+1/2}, f_{i+1})
+// That order is Interpolator::inbetweens()'s default; the motion alone
+// places each inbetween from the pair itself (MotionInterpolator.h).
 // Between identical drawings (a hold) nothing is generated: the drawing is
 // repeated, never blended.
 

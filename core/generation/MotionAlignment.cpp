@@ -110,12 +110,12 @@ AlignedPair MotionAligner::alignTowardMiddle(const cv::Mat &first, const cv::Mat
     const cv::Mat backward = flow(second, first);
     if (m_mode == DrawingMode::Scan)
         return {moveLinesByFlow(first, forward, 0.5), moveLinesByFlow(second, backward, 0.5)};
-    return {celTowardMiddle(first, forward), celTowardMiddle(second, backward)};
+    return {celToward(first, forward, 0.5), celToward(second, backward, 0.5)};
 }
 
-cv::Mat MotionAligner::celTowardMiddle(const cv::Mat &drawing, const cv::Mat &flow) const
+cv::Mat MotionAligner::celToward(const cv::Mat &drawing, const cv::Mat &flow, double fraction) const
 {
-    const cv::Mat warped = warpByFlow(drawing, flow, 0.5);
+    const cv::Mat warped = warpByFlow(drawing, flow, fraction);
     if (m_motion.warpShare >= 1.0)
         return warped;
     cv::Mat blended;
@@ -197,7 +197,34 @@ MotionSettings calibrateMotion(const std::vector<cv::Mat> &drawings, DrawingMode
 cv::Mat MotionAligner::firstTowardMiddle(const cv::Mat &first, const cv::Mat &second)
 {
     const cv::Mat forward = flow(first, second);
-    return m_mode == DrawingMode::Scan ? moveLinesByFlow(first, forward, 0.5) : celTowardMiddle(first, forward);
+    return m_mode == DrawingMode::Scan ? moveLinesByFlow(first, forward, 0.5) : celToward(first, forward, 0.5);
+}
+
+std::vector<cv::Mat> MotionAligner::inbetweensAt(const cv::Mat &first, const cv::Mat &second, const std::vector<double> &fractions)
+{
+    std::vector<cv::Mat> out;
+    out.reserve(fractions.size());
+    const cv::Mat forward = flow(first, second);
+    if (m_mode == DrawingMode::Scan) {
+        cv::Mat backward; // measured only if some inbetween is nearer the second
+        for (double t : fractions) {
+            if (t <= 0.5) {
+                out.push_back(moveLinesByFlow(first, forward, t));
+                continue;
+            }
+            if (backward.empty())
+                backward = flow(second, first);
+            out.push_back(moveLinesByFlow(second, backward, 1.0 - t));
+        }
+        return out;
+    }
+    const cv::Mat backward = flow(second, first);
+    for (double t : fractions) {
+        cv::Mat mixed;
+        cv::addWeighted(celToward(first, forward, t), 1.0 - t, celToward(second, backward, 1.0 - t), t, 0.0, mixed);
+        out.push_back(mixed);
+    }
+    return out;
 }
 
 cv::Mat warpByFlow(const cv::Mat &image, const cv::Mat &flow, double fraction)

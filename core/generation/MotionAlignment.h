@@ -73,14 +73,27 @@ public:
     // alignTowardMiddle(first, second).first alone: one flow instead of two.
     cv::Mat firstTowardMiddle(const cv::Mat &first, const cv::Mat &second);
 
+    // Inbetweens of one pair at `fractions` of the way from first to second,
+    // each made from the two drawings themselves, with the flows measured
+    // once for all of them. Line art: up to ½ the first drawing's lines
+    // moved fraction × flow, beyond ½ the second's moved back (1 − fraction)
+    // × its flow: the nearer drawing has the lines the inbetween shows (a
+    // lid that closes, a hand that turns) and the shorter, surer move. Cels:
+    // (1 − fraction) × the first warped forward plus fraction × the second
+    // warped back, each blended with itself by the warp share. At ½ this is
+    // firstTowardMiddle (line art) and the mean of alignTowardMiddle (cels),
+    // pixel for pixel.
+    std::vector<cv::Mat> inbetweensAt(const cv::Mat &first, const cv::Mat &second, const std::vector<double> &fractions);
+
     DrawingMode mode() const { return m_mode; }
 
     // Default blur per mode: line art 1 % of the shorter side, cels 0.5 %.
     static double defaultBlur(DrawingMode mode);
 
 private:
-    // A cel moved halfway along `flow`, blended with itself by warpShare.
-    cv::Mat celTowardMiddle(const cv::Mat &drawing, const cv::Mat &flow) const;
+    // A cel moved `fraction` of the way along `flow`, blended with itself
+    // by warpShare.
+    cv::Mat celToward(const cv::Mat &drawing, const cv::Mat &flow, double fraction) const;
 
     DrawingMode m_mode;
     MotionSettings m_motion;

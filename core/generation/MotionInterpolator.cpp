@@ -21,4 +21,9 @@ cv::Mat MotionInterpolator::interpolate(const cv::Mat &first, const cv::Mat &sec
     return mean;
 }
 
+std::vector<cv::Mat> MotionInterpolator::inbetweens(const cv::Mat &first, const cv::Mat &second, int factor)
+{
+    return m_aligner.inbetweensAt(first, second, inbetweenFractions(factor));
+}
+
 } // namespace ib

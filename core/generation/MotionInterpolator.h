@@ -1,11 +1,11 @@
 #pragma once
 // Inbetweens from motion alone, with no network and no training: each pair
-// moved to the middle along optical flow exactly as the aligned presets move
-// it before their network (line art: the first drawing's lines moved
-// halfway forward; cels: the mean of both drawings warped halfway, blended with the
-// cross-fade by the motion's warp share). This is what those presets
-// generate when their network's correction is not used, so a cut gets it
-// in seconds, before (or instead of) training.
+// moved along optical flow exactly as the aligned presets move it before
+// their network (line art: the nearer drawing's lines moved forward; cels:
+// both drawings warped and mixed, blended with the cross-fade by the
+// motion's warp share), each inbetween from the pair itself. This is what
+// those presets generate when their network's correction is not used, so a
+// cut gets it in seconds, before (or instead of) training.
 // Not thread-safe: use one instance per thread (it owns a DIS flow object).
 
 #include "generation/Interpolator.h"
@@ -25,6 +25,10 @@ public:
     static MotionInterpolator forCut(const std::vector<cv::Mat> &drawings, DrawingMode mode);
 
     cv::Mat interpolate(const cv::Mat &first, const cv::Mat &second) override;
+    // Each inbetween from the pair itself, at 1/4, 1/2 and 3/4 of the motion
+    // (MotionAligner::inbetweensAt): nothing is made from a generated frame,
+    // and the flow is measured once per pair instead of once per frame.
+    std::vector<cv::Mat> inbetweens(const cv::Mat &first, const cv::Mat &second, int factor) override;
     std::string name() const override { return "motion"; }
 
     DrawingMode mode() const { return m_aligner.mode(); }

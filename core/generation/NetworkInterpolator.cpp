@@ -81,6 +81,18 @@ cv::Mat NetworkInterpolator::interpolate(const cv::Mat &first, const cv::Mat &se
     return out;
 }
 
+std::vector<cv::Mat> NetworkInterpolator::inbetweens(const cv::Mat &first, const cv::Mat &second, int factor)
+{
+    // The motion alone is the base the preset corrects: the first moved
+    // drawing for line art, the mean of both for cels. A model whose base
+    // is the other one (trained before line art was moved forward) keeps
+    // the order of SPEC.md §5.
+    const bool baseIsMotion = m_net->config().residualFromFirst == (m_aligner && m_aligner->mode() == DrawingMode::Scan);
+    if (m_aligner && !m_options.applyNetwork && baseIsMotion)
+        return m_aligner->inbetweensAt(first, second, inbetweenFractions(factor));
+    return Interpolator::inbetweens(first, second, factor);
+}
+
 cv::Mat NetworkInterpolator::runTiled(const cv::Mat &firstIn, const cv::Mat &secondIn)
 {
     const cv::Size size = firstIn.size();

@@ -309,6 +309,66 @@ private Q_SLOTS:
         QVERIFY(picked.motion().flow != MotionFlow::Hold);
     }
 
+    // The motion alone at ×4 makes every inbetween from the pair itself. A
+    // disc of line art at x = 40 in black and at x = 56 in grey 0.25: the
+    // 1/4, 1/2 and 3/4 frames have their ink centre at 40 + 16·t = 44, 48
+    // and 52. The 1/4 and 1/2 frames are the first drawing's lines moved
+    // (darkest pixel 0, its black); the 3/4 frame is the second's moved back
+    // (darkest pixel exactly 0.25: copied, not blended, and not made from
+    // the generated 1/2 frame, whose darkest is 0). Held cels at 1/4 are
+    // 3/4·a + 1/4·b, pixel by pixel. A network whose correction is not used
+    // gives the same three frames, for line art and cels.
+    void motionAloneQuartersFromThePair()
+    {
+        const cv::Size size(96, 64);
+        const cv::Mat a = test::discDrawing(size, 40, 32, 8);
+        cv::Mat b = test::discDrawing(size, 56, 32, 8);
+        b = b * 0.75 + 0.25;
+        MotionInterpolator lines(DrawingMode::Scan, MotionSettings{});
+        const std::vector<cv::Mat> out = lines.inbetweens(a, b, 4);
+        QCOMPARE(out.size(), size_t(3));
+        const double expectedCentre[] = {44, 48, 52};
+        const float expectedDarkest[] = {0.0f, 0.0f, 0.25f};
+        for (size_t k = 0; k < 3; ++k) {
+            double inkSum = 0, xSum = 0, darkest = 1;
+            for (int y = 0; y < size.height; ++y)
+                for (int x = 0; x < size.width; ++x) {
+                    const double v = out[k].at<cv::Vec3f>(y, x)[0];
+                    inkSum += 1.0 - v;
+                    xSum += (1.0 - v) * x;
+                    darkest = std::min(darkest, v);
+                }
+            QVERIFY(inkSum > 50);
+            QVERIFY2(std::abs(xSum / inkSum - expectedCentre[k]) < 1.5, qPrintable(QStringLiteral("frame %1: centre %2").arg(k).arg(xSum / inkSum)));
+            QCOMPARE(float(darkest), expectedDarkest[k]);
+        }
+        QCOMPARE(cv::norm(out[1], lines.interpolate(a, b), cv::NORM_INF), 0.0); // 1/2 as at ×2
+
+        MotionSettings hold;
+        hold.flow = MotionFlow::Hold;
+        MotionInterpolator heldCels(DrawingMode::Cel, hold);
+        const cv::Mat quarter = heldCels.inbetweens(a, b, 4)[0];
+        for (int y = 0; y < size.height; ++y)
+            for (int x = 0; x < size.width; ++x) {
+                const float expected = 0.75f * a.at<cv::Vec3f>(y, x)[0] + 0.25f * b.at<cv::Vec3f>(y, x)[0];
+                QVERIFY(std::abs(quarter.at<cv::Vec3f>(y, x)[0] - expected) < 1e-6f);
+            }
+
+        for (DrawingMode mode : {DrawingMode::Scan, DrawingMode::Cel}) {
+            TrainingSettings s = *presetSettings("aligned");
+            s.mode = mode;
+            s.network.shape.width = 0.125;
+            s.network.residualFromFirst = mode == DrawingMode::Scan; // as the trainer sets it
+            NetworkInterpolator rejected(InbetweenNet(s.network), torch::kCPU, Precision::Float32, TilingSettings{},
+                                         InferenceOptions::from(s, false));
+            MotionInterpolator motion(mode, s.motion);
+            const std::vector<cv::Mat> expected = motion.inbetweens(a, b, 4), got = rejected.inbetweens(a, b, 4);
+            QCOMPARE(got.size(), size_t(3));
+            for (size_t k = 0; k < 3; ++k)
+                QCOMPARE(cv::norm(expected[k], got[k], cv::NORM_INF), 0.0);
+        }
+    }
+
     // Calibration on the cut's own drawings. A ring outline moving 10 px per
     // drawing: the real middle is where flow puts it, so a moving candidate
     // wins over holding. A cut whose middle drawings repeat the drawing
