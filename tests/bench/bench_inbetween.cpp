@@ -22,6 +22,7 @@
 // counts 3× the forward pass (forward, gradient of the input, gradient of
 // the weights).
 
+#include "generation/MotionInterpolator.h"
 #include "generation/NetworkInterpolator.h"
 #include "io/Cut.h"
 #include "net/CpuMemory.h"
@@ -94,7 +95,7 @@ struct Options {
     std::map<std::string, std::string> childArgs;
 };
 
-const std::set<std::string> kSections = {"flops", "peak", "train", "generate", "data"};
+const std::set<std::string> kSections = {"flops", "peak", "train", "generate", "data", "motion"};
 
 void printUsage(FILE *to)
 {
@@ -106,7 +107,7 @@ void printUsage(FILE *to)
         "  --busy         also measure training while a child process spins on one core\n"
         "  --threads N    intra-op threads (default: physical cores, via configureThreads)\n"
         "  --json FILE    also write every figure to FILE\n"
-        "  --only LIST    comma-separated sections: flops,peak,train,generate,data\n"
+        "  --only LIST    comma-separated sections: flops,peak,train,generate,data,motion\n"
         "  --device D     where the network runs (default auto: CUDA when available)\n"
         "  --cut DIR      train and prepare data from this cut (default: a synthetic cut)\n"
         "  --scan-batch N batch of the scan preset measurement (default 1; the paper used 13)\n"
@@ -172,7 +173,7 @@ bool parseOptions(int argc, char **argv, Options *o, std::string *error)
                     item = "train";
                 }
                 if (!kSections.count(item)) {
-                    *error = "--only: unknown section '" + item + "' (flops, peak, train, generate, data, busy)";
+                    *error = "--only: unknown section '" + item + "' (flops, peak, train, generate, data, motion, busy)";
                     return false;
                 }
                 o->only.insert(item);
@@ -880,6 +881,35 @@ GenResult measureGeneration(const Options &o, const std::string &label, double w
     return r;
 }
 
+// ------------------------------------------------------- motion alone
+
+// Seconds for the three ×4 inbetweens of one pair from motion alone, best
+// of `repeats` each: made each from the pair (what MotionInterpolator does)
+// and in SPEC.md §5's order (1/4 and 3/4 from the generated 1/2, the base
+// class's inbetweens()), on this thread. The two alternate, so that drift
+// in the machine's speed reaches both alike.
+struct MotionPairTimes {
+    double fromPair = 0;
+    double specOrder = 0;
+};
+MotionPairTimes measureMotionPair(DrawingMode mode, const cv::Mat &a, const cv::Mat &b, int repeats)
+{
+    MotionInterpolator motion(mode, MotionSettings{});
+    MotionPairTimes best;
+    auto timed = [](auto &&run) {
+        const auto t0 = Clock::now();
+        const std::vector<cv::Mat> out = run();
+        return out.size() == 3 ? secondsSince(t0) : 0.0;
+    };
+    for (int r = 0; r < repeats; ++r) {
+        const double direct = timed([&] { return motion.inbetweens(a, b, 4); });
+        const double ordered = timed([&] { return motion.Interpolator::inbetweens(a, b, 4); });
+        best.fromPair = r == 0 ? direct : std::min(best.fromPair, direct);
+        best.specOrder = r == 0 ? ordered : std::min(best.specOrder, ordered);
+    }
+    return best;
+}
+
 // ------------------------------------------------------- data preparation
 
 struct DataResult {
@@ -1354,6 +1384,34 @@ int main(int argc, char **argv)
         }
         std::printf("\n");
         root[qs("generation_bf16_speedup")] = speedups;
+    }
+
+    // ---- 7. motion alone (before 6: it needs no training figures)
+    if (want("motion")) {
+        const cv::Size frame = o.quick ? cv::Size(877, 620) : cv::Size(1754, 1240);
+        const int repeats = o.repeats > 0 ? o.repeats : (o.quick ? 1 : 5);
+        const std::vector<cv::Mat> pair = renderFrames(randomScene(7), 2, frame);
+        std::printf("\n== 7. Motion alone at x4 (MotionInterpolator, one pair of %dx%d synthetic drawings, best of %d) ==\n",
+                    frame.width, frame.height, repeats);
+        std::printf("   %-5s %16s %16s %9s\n", "mode", "from the pair s", "SPEC 5 order s", "speed-up");
+        QJsonArray motionJson;
+        for (DrawingMode mode : {DrawingMode::Scan, DrawingMode::Cel}) {
+            const char *name = mode == DrawingMode::Scan ? "scan" : "cel";
+            const MotionPairTimes times = measureMotionPair(mode, pair[0], pair[1], repeats);
+            const double direct = times.fromPair, bisected = times.specOrder;
+            checkFigure(std::string("motion alone ") + name + " from the pair seconds", direct);
+            checkFigure(std::string("motion alone ") + name + " SPEC order seconds", bisected);
+            std::printf("   %-5s %16.3f %16.3f %8.2fx\n", name, direct, bisected, direct > 0 ? bisected / direct : 0.0);
+            QJsonObject j;
+            j[qs("mode")] = qs(name);
+            j[qs("width")] = frame.width;
+            j[qs("height")] = frame.height;
+            j[qs("seconds_from_pair")] = direct;
+            j[qs("seconds_spec_order")] = bisected;
+            motionJson.append(j);
+        }
+        std::fflush(stdout);
+        root[qs("motion_alone")] = motionJson;
     }
 
     // ---- 6. data preparation
