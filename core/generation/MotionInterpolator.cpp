@@ -11,14 +11,11 @@ MotionInterpolator MotionInterpolator::forCut(const std::vector<cv::Mat> &drawin
 
 cv::Mat MotionInterpolator::interpolate(const cv::Mat &first, const cv::Mat &second)
 {
-    // Line art: averaging two moved drawings doubles every line the flow does not
-    // align exactly, so the first drawing alone is moved (MotionAlignment.h).
-    if (m_aligner.mode() == DrawingMode::Scan)
-        return m_aligner.firstTowardMiddle(first, second);
-    const AlignedPair aligned = m_aligner.alignTowardMiddle(first, second);
-    cv::Mat mean;
-    cv::addWeighted(aligned.first, 0.5, aligned.second, 0.5, 0.0, mean);
-    return mean;
+    // One way to place a drawing between two: the 1/2 frame is the ×2 case
+    // of inbetweensAt (line art the first drawing moved alone, since
+    // averaging two moved drawings doubles every line the flow does not
+    // align exactly; cels the mean of both warps).
+    return m_aligner.inbetweensAt(first, second, {0.5}).front();
 }
 
 std::vector<cv::Mat> MotionInterpolator::inbetweens(const cv::Mat &first, const cv::Mat &second, int factor)
