@@ -123,7 +123,8 @@ cv::Mat MotionAligner::celToward(const cv::Mat &drawing, const cv::Mat &flow, do
     return blended;
 }
 
-MotionSettings calibrateMotion(const std::vector<cv::Mat> &drawings, DrawingMode mode)
+namespace {
+MotionSettings calibrateOnDrawings(const std::vector<cv::Mat> &drawings, DrawingMode mode)
 {
     constexpr size_t kMaxTriplets = 6;
     constexpr double kSwitchMargin = 0.95;
@@ -192,6 +193,25 @@ MotionSettings calibrateMotion(const std::vector<cv::Mat> &drawings, DrawingMode
         }
     }
     return bestScore < kSwitchMargin * defaultScore ? best : flows.front();
+}
+} // namespace
+
+MotionSettings calibrateMotion(const std::vector<cv::Mat> &drawings, DrawingMode mode)
+{
+    // Every candidate is described relative to the drawing's size (blur and
+    // distance-field reach as a share of the shorter side, warp shares), so
+    // a large scan is compared on smaller copies and the pick carries over:
+    // at full size nine A4 scans at 300 dpi took about a minute on one core.
+    if (drawings.empty())
+        return calibrateOnDrawings(drawings, mode);
+    const int shorterSide = std::min(drawings.front().cols, drawings.front().rows);
+    if (shorterSide <= kCalibrationShorterSide)
+        return calibrateOnDrawings(drawings, mode);
+    const double scale = double(kCalibrationShorterSide) / shorterSide;
+    std::vector<cv::Mat> smaller(drawings.size());
+    for (size_t i = 0; i < drawings.size(); ++i)
+        cv::resize(drawings[i], smaller[i], cv::Size(), scale, scale, cv::INTER_AREA);
+    return calibrateOnDrawings(smaller, mode);
 }
 
 cv::Mat MotionAligner::firstTowardMiddle(const cv::Mat &first, const cv::Mat &second)

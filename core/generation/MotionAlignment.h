@@ -110,6 +110,9 @@ private:
 // blur 1 %, blur 2 %, distance field, hold; cels blur 0.5 %, 1 %, each with
 // a warp share of 1, ¾, ½ or ¼, and hold.
 // With fewer than three distinct drawings the default is returned.
+// Drawings whose shorter side is above kCalibrationShorterSide are compared
+// on copies scaled down to it (area averaging).
+constexpr int kCalibrationShorterSide = 640;
 MotionSettings calibrateMotion(const std::vector<cv::Mat> &drawings, DrawingMode mode);
 
 // `image` sampled at x − fraction·flow(x); white outside (backward warp).

@@ -391,6 +391,25 @@ private Q_SLOTS:
         QCOMPARE(d.blur, 0.01);
     }
 
+    // A cut larger than kCalibrationShorterSide is calibrated on smaller
+    // copies; the picks must still follow the cut: the same ring, eight
+    // times as large (768 × 1024), moving and held.
+    void calibrationOfLargeDrawingsFollowsTheCut()
+    {
+        QVERIFY(768 > kCalibrationShorterSide);
+        auto ring = [](double cx) {
+            cv::Mat m(768, 1024, CV_32FC3, cv::Scalar::all(1.0));
+            cv::circle(m, cv::Point(int(cx), 384), 160, cv::Scalar::all(0.0), 24, cv::LINE_AA);
+            return m;
+        };
+        const std::vector<cv::Mat> moving{ring(240), ring(320), ring(400), ring(480), ring(560)};
+        QVERIFY(calibrateMotion(moving, DrawingMode::Scan).flow != MotionFlow::Hold);
+        QVERIFY(calibrateMotion(moving, DrawingMode::Cel).flow != MotionFlow::Hold);
+        const std::vector<cv::Mat> held{ring(240), ring(240), ring(480), ring(480), ring(720)};
+        QCOMPARE(int(calibrateMotion(held, DrawingMode::Scan).flow), int(MotionFlow::Hold));
+        QCOMPARE(int(calibrateMotion(held, DrawingMode::Cel).flow), int(MotionFlow::Hold));
+    }
+
     // A cel pair aligned with warp share ½ is, pixel for pixel, half the
     // warped drawing and half the drawing itself: the pair's mean is then
     // the mean of the optical-flow inbetween and the cross-fade.
