@@ -3,6 +3,7 @@
 # tests run without a display.
 add_library(core STATIC
     util/Status.h util/Text.h util/CancelToken.h
+    util/SideBySide.h util/SideBySide.cpp
     io/AtomicFile.h io/AtomicFile.cpp
     io/JsonText.h io/JsonText.cpp
     io/ImageIo.h io/ImageIo.cpp

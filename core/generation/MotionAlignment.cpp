@@ -1,5 +1,6 @@
 #include "generation/MotionAlignment.h"
 #include "evaluation/Metrics.h"
+#include "util/SideBySide.h"
 
 #include <QCoreApplication>
 #include <QString>
@@ -8,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <vector>
 
 namespace ib {
@@ -85,32 +87,49 @@ double MotionAligner::defaultBlur(DrawingMode mode) { return mode == DrawingMode
 
 MotionAligner::MotionAligner(DrawingMode mode, MotionSettings motion)
     : m_mode(mode == DrawingMode::Scan ? DrawingMode::Scan : DrawingMode::Cel), m_motion(motion),
-      m_dis(cv::DISOpticalFlow::create(cv::DISOpticalFlow::PRESET_MEDIUM))
+      m_dis(cv::DISOpticalFlow::create(cv::DISOpticalFlow::PRESET_MEDIUM)),
+      m_disBackward(cv::DISOpticalFlow::create(cv::DISOpticalFlow::PRESET_MEDIUM))
 {
     if (m_motion.blur <= 0)
         m_motion.blur = defaultBlur(m_mode);
 }
 
-cv::Mat MotionAligner::flow(const cv::Mat &from, const cv::Mat &to)
+cv::Mat MotionAligner::flow(const cv::Mat &from, const cv::Mat &to) { return flowWith(*m_dis, from, to); }
+
+cv::Mat MotionAligner::flowWith(cv::DISOpticalFlow &dis, const cv::Mat &from, const cv::Mat &to) const
 {
     CV_Assert(from.size() == to.size());
     if (std::min(from.cols, from.rows) < 32 || m_motion.flow == MotionFlow::Hold)
         return cv::Mat(from.size(), CV_32FC2, cv::Scalar::all(0));
     cv::Mat f;
     if (m_motion.flow == MotionFlow::DistanceField)
-        m_dis->calc(distanceField(from), distanceField(to), f);
+        dis.calc(distanceField(from), distanceField(to), f);
     else
-        m_dis->calc(blurredGray(from, m_motion.blur), blurredGray(to, m_motion.blur), f);
+        dis.calc(blurredGray(from, m_motion.blur), blurredGray(to, m_motion.blur), f);
     return f;
+}
+
+void MotionAligner::forwardAndBackward(const std::function<void(cv::DISOpticalFlow &)> &forwardWork,
+                                       const std::function<void(cv::DISOpticalFlow &)> &backwardWork)
+{
+    // Each direction has its own DIS object, so the two may run at once;
+    // with one compute thread they run one after the other.
+    runSideBySide(2, sideBySideThreads(), [&](size_t i) { i == 0 ? forwardWork(*m_dis) : backwardWork(*m_disBackward); });
 }
 
 AlignedPair MotionAligner::alignTowardMiddle(const cv::Mat &first, const cv::Mat &second)
 {
-    const cv::Mat forward = flow(first, second);
-    const cv::Mat backward = flow(second, first);
-    if (m_mode == DrawingMode::Scan)
-        return {moveLinesByFlow(first, forward, 0.5), moveLinesByFlow(second, backward, 0.5)};
-    return {celToward(first, forward, 0.5), celToward(second, backward, 0.5)};
+    AlignedPair pair;
+    forwardAndBackward(
+        [&](cv::DISOpticalFlow &dis) {
+            const cv::Mat forward = flowWith(dis, first, second);
+            pair.first = m_mode == DrawingMode::Scan ? moveLinesByFlow(first, forward, 0.5) : celToward(first, forward, 0.5);
+        },
+        [&](cv::DISOpticalFlow &dis) {
+            const cv::Mat backward = flowWith(dis, second, first);
+            pair.second = m_mode == DrawingMode::Scan ? moveLinesByFlow(second, backward, 0.5) : celToward(second, backward, 0.5);
+        });
+    return pair;
 }
 
 cv::Mat MotionAligner::celToward(const cv::Mat &drawing, const cv::Mat &flow, double fraction) const
@@ -156,33 +175,47 @@ MotionSettings calibrateOnDrawings(const std::vector<cv::Mat> &drawings, Drawing
         }
     }
 
+    auto sharesOf = [&](const MotionSettings &flow) {
+        return flow.flow == MotionFlow::Hold ? std::vector<double>{1.0} : shares;
+    };
+    // Each (candidate, triplet) is scored on its own, with its own aligner,
+    // side by side; the scores are summed afterwards in a fixed order, so
+    // the pick does not depend on the number of threads.
+    const size_t tasks = flows.size() * checked.size();
+    std::vector<std::vector<double>> taskScores(tasks);
+    runSideBySide(tasks, sideBySideThreads(), [&](size_t task) {
+        const MotionSettings &flow = flows[task / checked.size()];
+        const size_t k = task % checked.size();
+        const size_t i = checked[k];
+        const cv::Mat &target = drawings[i + 1];
+        std::vector<double> &scores = taskScores[task];
+        MotionAligner aligner(mode, flow);
+        if (mode == DrawingMode::Scan) {
+            // Line art is judged on the first drawing moved alone.
+            scores = {chamferTerms(aligner.firstTowardMiddle(drawings[i], drawings[i + 2]), target, kLineThreshold).chamfer()};
+            return;
+        }
+        const AlignedPair pair = aligner.alignTowardMiddle(drawings[i], drawings[i + 2]);
+        cv::Mat warpMean;
+        cv::addWeighted(pair.first, 0.5, pair.second, 0.5, 0.0, warpMean);
+        for (double share : sharesOf(flow)) {
+            cv::Mat predicted, diff;
+            cv::addWeighted(warpMean, share, crossFades[k], 1.0 - share, 0.0, predicted);
+            cv::subtract(predicted, target, diff, cv::noArray(), CV_64F);
+            scores.push_back(diff.dot(diff));
+        }
+    });
+
     MotionSettings best = flows.front();
     double defaultScore = -1, bestScore = 0;
-    for (const MotionSettings &flow : flows) {
-        const bool hold = flow.flow == MotionFlow::Hold;
-        const std::vector<double> tried = hold ? std::vector<double>{1.0} : shares;
+    for (size_t c = 0; c < flows.size(); ++c) {
+        const std::vector<double> tried = sharesOf(flows[c]);
         std::vector<double> scores(tried.size(), 0.0);
-        MotionAligner aligner(mode, flow);
-        for (size_t k = 0; k < checked.size(); ++k) {
-            const size_t i = checked[k];
-            const cv::Mat &target = drawings[i + 1];
-            if (mode == DrawingMode::Scan) {
-                // Line art is judged on the first drawing moved alone.
-                scores[0] += chamferTerms(aligner.firstTowardMiddle(drawings[i], drawings[i + 2]), target, kLineThreshold).chamfer();
-                continue;
-            }
-            const AlignedPair pair = aligner.alignTowardMiddle(drawings[i], drawings[i + 2]);
-            cv::Mat warpMean;
-            cv::addWeighted(pair.first, 0.5, pair.second, 0.5, 0.0, warpMean);
-            for (size_t s = 0; s < tried.size(); ++s) {
-                cv::Mat predicted, diff;
-                cv::addWeighted(warpMean, tried[s], crossFades[k], 1.0 - tried[s], 0.0, predicted);
-                cv::subtract(predicted, target, diff, cv::noArray(), CV_64F);
-                scores[s] += diff.dot(diff);
-            }
-        }
+        for (size_t k = 0; k < checked.size(); ++k)
+            for (size_t s = 0; s < tried.size(); ++s)
+                scores[s] += taskScores[c * checked.size() + k][s];
         for (size_t s = 0; s < tried.size(); ++s) {
-            MotionSettings candidate = flow;
+            MotionSettings candidate = flows[c];
             candidate.warpShare = tried[s];
             if (defaultScore < 0) {
                 defaultScore = bestScore = scores[s];
@@ -222,27 +255,36 @@ cv::Mat MotionAligner::firstTowardMiddle(const cv::Mat &first, const cv::Mat &se
 
 std::vector<cv::Mat> MotionAligner::inbetweensAt(const cv::Mat &first, const cv::Mat &second, const std::vector<double> &fractions)
 {
-    std::vector<cv::Mat> out;
-    out.reserve(fractions.size());
-    const cv::Mat forward = flow(first, second);
+    std::vector<cv::Mat> out(fractions.size());
     if (m_mode == DrawingMode::Scan) {
-        cv::Mat backward; // measured only if some inbetween is nearer the second
-        for (double t : fractions) {
-            if (t <= 0.5) {
-                out.push_back(moveLinesByFlow(first, forward, t));
-                continue;
-            }
-            if (backward.empty())
-                backward = flow(second, first);
-            out.push_back(moveLinesByFlow(second, backward, 1.0 - t));
-        }
+        // The first drawing's frames and the second's, each from its own
+        // flow; the backward flow is measured only if some frame needs it.
+        auto firstFrames = [&](cv::DISOpticalFlow &dis) {
+            const cv::Mat forward = flowWith(dis, first, second);
+            for (size_t k = 0; k < fractions.size(); ++k)
+                if (fractions[k] <= 0.5)
+                    out[k] = moveLinesByFlow(first, forward, fractions[k]);
+        };
+        auto secondFrames = [&](cv::DISOpticalFlow &dis) {
+            const cv::Mat backward = flowWith(dis, second, first);
+            for (size_t k = 0; k < fractions.size(); ++k)
+                if (fractions[k] > 0.5)
+                    out[k] = moveLinesByFlow(second, backward, 1.0 - fractions[k]);
+        };
+        if (std::any_of(fractions.begin(), fractions.end(), [](double t) { return t > 0.5; }))
+            forwardAndBackward(firstFrames, secondFrames);
+        else
+            firstFrames(*m_dis);
         return out;
     }
-    const cv::Mat backward = flow(second, first);
-    for (double t : fractions) {
+    cv::Mat forward, backward;
+    forwardAndBackward([&](cv::DISOpticalFlow &dis) { forward = flowWith(dis, first, second); },
+                       [&](cv::DISOpticalFlow &dis) { backward = flowWith(dis, second, first); });
+    for (size_t k = 0; k < fractions.size(); ++k) {
+        const double t = fractions[k];
         cv::Mat mixed;
         cv::addWeighted(celToward(first, forward, t), 1.0 - t, celToward(second, backward, 1.0 - t), t, 0.0, mixed);
-        out.push_back(mixed);
+        out[k] = mixed;
     }
     return out;
 }

@@ -15,13 +15,15 @@
 // - Painted cels (cel mode) are backward-warped (cv::remap): fills must stay
 //   closed, and a colour average of the two warps is the better estimate.
 //
-// Not thread-safe: owns a cv::DISOpticalFlow; use one instance per thread.
+// Not thread-safe: owns two cv::DISOpticalFlow objects (one per direction,
+// which it runs side by side); use one instance per thread.
 
 #include "io/Cut.h"
 
 #include <opencv2/core.hpp>
 #include <opencv2/video/tracking.hpp>
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -97,7 +99,14 @@ private:
 
     DrawingMode m_mode;
     MotionSettings m_motion;
-    cv::Ptr<cv::DISOpticalFlow> m_dis;
+    cv::Mat flowWith(cv::DISOpticalFlow &dis, const cv::Mat &from, const cv::Mat &to) const;
+    // Runs the two side by side (runSideBySide) within the compute-thread
+    // budget; the first gets m_dis, the second m_disBackward.
+    void forwardAndBackward(const std::function<void(cv::DISOpticalFlow &)> &forwardWork,
+                            const std::function<void(cv::DISOpticalFlow &)> &backwardWork);
+
+    cv::Ptr<cv::DISOpticalFlow> m_dis;         // forward flows (and flow())
+    cv::Ptr<cv::DISOpticalFlow> m_disBackward; // backward flows, measured beside the forward ones
 };
 
 // Picks the motion settings for one cut from its own drawings: every

@@ -1,5 +1,6 @@
 #include "net/Device.h"
 #include "net/CpuMemory.h"
+#include "util/SideBySide.h"
 
 #include <opencv2/core.hpp>
 
@@ -57,6 +58,8 @@ void configureThreads(int threads)
     // OpenCV's pool (flow, resizing, decoding) gets the same budget, not one
     // thread per logical CPU of its own next to LibTorch's.
     cv::setNumThreads(n);
+    // Work that core runs side by side itself (both directions' flows).
+    setSideBySideThreads(n);
     if (!configured) {
         installCpuMemoryCache();
         // Inter-op parallelism is only settable once, before any parallel work.

@@ -35,6 +35,7 @@
 #include "training/Precision.h"
 #include "training/Trainer.h"
 #include "training/TrainingSettings.h"
+#include "util/SideBySide.h"
 
 #include <ATen/Parallel.h>
 #include <ATen/Version.h>
@@ -886,11 +887,14 @@ GenResult measureGeneration(const Options &o, const std::string &label, double w
 // Seconds for the three ×4 inbetweens of one pair from motion alone, best
 // of `repeats` each: made each from the pair (what MotionInterpolator does)
 // and in SPEC.md §5's order (1/4 and 3/4 from the generated 1/2, the base
-// class's inbetweens()), on this thread. The two alternate, so that drift
-// in the machine's speed reaches both alike.
+// class's inbetweens()), with the threads configured; and from the pair
+// again on one thread (OpenCV's and runSideBySide's), where the two
+// directions' flows cannot run side by side. The three alternate, so that drift in the machine's speed
+// reaches all alike.
 struct MotionPairTimes {
     double fromPair = 0;
     double specOrder = 0;
+    double fromPairOneThread = 0;
 };
 MotionPairTimes measureMotionPair(DrawingMode mode, const cv::Mat &a, const cv::Mat &b, int repeats)
 {
@@ -904,8 +908,15 @@ MotionPairTimes measureMotionPair(DrawingMode mode, const cv::Mat &a, const cv::
     for (int r = 0; r < repeats; ++r) {
         const double direct = timed([&] { return motion.inbetweens(a, b, 4); });
         const double ordered = timed([&] { return motion.Interpolator::inbetweens(a, b, 4); });
+        const int threads = cv::getNumThreads(), sideBySide = sideBySideThreads();
+        cv::setNumThreads(1);
+        setSideBySideThreads(1);
+        const double single = timed([&] { return motion.inbetweens(a, b, 4); });
+        cv::setNumThreads(threads);
+        setSideBySideThreads(sideBySide);
         best.fromPair = r == 0 ? direct : std::min(best.fromPair, direct);
         best.specOrder = r == 0 ? ordered : std::min(best.specOrder, ordered);
+        best.fromPairOneThread = r == 0 ? single : std::min(best.fromPairOneThread, single);
     }
     return best;
 }
@@ -1391,9 +1402,9 @@ int main(int argc, char **argv)
         const cv::Size frame = o.quick ? cv::Size(877, 620) : cv::Size(1754, 1240);
         const int repeats = o.repeats > 0 ? o.repeats : (o.quick ? 1 : 5);
         const std::vector<cv::Mat> pair = renderFrames(randomScene(7), 2, frame);
-        std::printf("\n== 7. Motion alone at x4 (MotionInterpolator, one pair of %dx%d synthetic drawings, best of %d) ==\n",
-                    frame.width, frame.height, repeats);
-        std::printf("   %-5s %16s %16s %9s\n", "mode", "from the pair s", "SPEC 5 order s", "speed-up");
+        std::printf("\n== 7. Motion alone at x4 (MotionInterpolator, one pair of %dx%d synthetic drawings, best of %d, %d threads) ==\n",
+                    frame.width, frame.height, repeats, cv::getNumThreads());
+        std::printf("   %-5s %16s %16s %9s %18s\n", "mode", "from the pair s", "SPEC 5 order s", "speed-up", "pair, 1 thread s");
         QJsonArray motionJson;
         for (DrawingMode mode : {DrawingMode::Scan, DrawingMode::Cel}) {
             const char *name = mode == DrawingMode::Scan ? "scan" : "cel";
@@ -1401,13 +1412,17 @@ int main(int argc, char **argv)
             const double direct = times.fromPair, bisected = times.specOrder;
             checkFigure(std::string("motion alone ") + name + " from the pair seconds", direct);
             checkFigure(std::string("motion alone ") + name + " SPEC order seconds", bisected);
-            std::printf("   %-5s %16.3f %16.3f %8.2fx\n", name, direct, bisected, direct > 0 ? bisected / direct : 0.0);
+            checkFigure(std::string("motion alone ") + name + " from the pair, one thread seconds", times.fromPairOneThread);
+            std::printf("   %-5s %16.3f %16.3f %8.2fx %18.3f\n", name, direct, bisected, direct > 0 ? bisected / direct : 0.0,
+                        times.fromPairOneThread);
             QJsonObject j;
             j[qs("mode")] = qs(name);
             j[qs("width")] = frame.width;
             j[qs("height")] = frame.height;
             j[qs("seconds_from_pair")] = direct;
             j[qs("seconds_spec_order")] = bisected;
+            j[qs("seconds_from_pair_one_thread")] = times.fromPairOneThread;
+            j[qs("opencv_threads")] = cv::getNumThreads();
             motionJson.append(j);
         }
         std::fflush(stdout);

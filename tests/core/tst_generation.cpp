@@ -5,6 +5,7 @@
 #include "generation/MotionInterpolator.h"
 #include "generation/NetworkInterpolator.h"
 #include "io/ImageIo.h"
+#include "util/SideBySide.h"
 
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -13,6 +14,9 @@
 #include <QtTest>
 
 #include <opencv2/imgproc.hpp>
+
+#include <atomic>
+#include <stdexcept>
 
 using namespace ib;
 
@@ -389,6 +393,66 @@ private Q_SLOTS:
         const MotionSettings d = calibrateMotion(still, DrawingMode::Scan);
         QCOMPARE(int(d.flow), int(MotionFlow::Blur));
         QCOMPARE(d.blur, 0.01);
+    }
+
+    // runSideBySide: every task exactly once, on two threads; a task's
+    // exception reaches the caller once both threads have stopped.
+    void sideBySideRunsEachTaskOnce()
+    {
+        std::vector<std::atomic<int>> runs(100);
+        runSideBySide(runs.size(), 2, [&](size_t i) { ++runs[i]; });
+        for (const std::atomic<int> &r : runs)
+            QCOMPARE(r.load(), 1);
+        std::vector<int> order;
+        runSideBySide(4, 1, [&](size_t i) { order.push_back(int(i)); });
+        QCOMPARE(order, (std::vector<int>{0, 1, 2, 3}));
+        bool thrown = false;
+        try {
+            runSideBySide(10, 2, [](size_t i) {
+                if (i == 3)
+                    throw std::runtime_error("task 3");
+            });
+        } catch (const std::runtime_error &e) {
+            thrown = std::string(e.what()) == "task 3";
+        }
+        QVERIFY(thrown);
+    }
+
+    // The two directions' flows and calibration's candidates run side by
+    // side (runSideBySide); what they make must not depend on how many
+    // threads they get: the same frames, bit for bit, and the same pick.
+    void motionIsTheSameOnOneOrTwoThreads()
+    {
+        auto figure = [](int cx) {
+            cv::Mat m(120, 160, CV_32FC3, cv::Scalar::all(1.0));
+            cv::circle(m, cv::Point(cx, 60), 24, cv::Scalar(0.8, 0.3, 0.2), cv::FILLED, cv::LINE_AA);
+            cv::circle(m, cv::Point(cx, 60), 24, cv::Scalar::all(0.0), 2, cv::LINE_AA);
+            cv::line(m, cv::Point(cx, 84), cv::Point(cx + 20, 110), cv::Scalar::all(0.0), 2, cv::LINE_AA);
+            return m;
+        };
+        const std::vector<cv::Mat> cut{figure(40), figure(52), figure(66), figure(82), figure(100)};
+        for (DrawingMode mode : {DrawingMode::Scan, DrawingMode::Cel}) {
+            std::vector<cv::Mat> frames[2];
+            MotionSettings picked[2];
+            for (int threads : {1, 2}) {
+                setSideBySideThreads(threads); // OpenCV itself stays at one (SideBySide.h)
+                picked[threads - 1] = calibrateMotion(cut, mode);
+                MotionAligner aligner(mode, picked[threads - 1]);
+                frames[threads - 1] = aligner.inbetweensAt(cut[1], cut[2], {0.25, 0.5, 0.75});
+                const AlignedPair pair = aligner.alignTowardMiddle(cut[2], cut[3]);
+                frames[threads - 1].push_back(pair.first);
+                frames[threads - 1].push_back(pair.second);
+            }
+            test::useTestThreads();
+            QCOMPARE(int(picked[1].flow), int(picked[0].flow));
+            QCOMPARE(picked[1].blur, picked[0].blur);
+            QCOMPARE(picked[1].warpShare, picked[0].warpShare);
+            QCOMPARE(frames[1].size(), size_t(5));
+            for (size_t k = 0; k < frames[0].size(); ++k) {
+                QCOMPARE(frames[0][k].size(), cut[1].size());
+                QCOMPARE(cv::norm(frames[0][k], frames[1][k], cv::NORM_INF), 0.0);
+            }
+        }
     }
 
     // A cut larger than kCalibrationShorterSide is calibrated on smaller
