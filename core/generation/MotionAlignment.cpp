@@ -87,8 +87,7 @@ double MotionAligner::defaultBlur(DrawingMode mode) { return mode == DrawingMode
 
 MotionAligner::MotionAligner(DrawingMode mode, MotionSettings motion)
     : m_mode(mode == DrawingMode::Scan ? DrawingMode::Scan : DrawingMode::Cel), m_motion(motion),
-      m_dis(cv::DISOpticalFlow::create(cv::DISOpticalFlow::PRESET_MEDIUM)),
-      m_disBackward(cv::DISOpticalFlow::create(cv::DISOpticalFlow::PRESET_MEDIUM))
+      m_dis(cv::DISOpticalFlow::create(cv::DISOpticalFlow::PRESET_MEDIUM))
 {
     if (m_motion.blur <= 0)
         m_motion.blur = defaultBlur(m_mode);
@@ -112,9 +111,19 @@ cv::Mat MotionAligner::flowWith(cv::DISOpticalFlow &dis, const cv::Mat &from, co
 void MotionAligner::forwardAndBackward(const std::function<void(cv::DISOpticalFlow &)> &forwardWork,
                                        const std::function<void(cv::DISOpticalFlow &)> &backwardWork)
 {
-    // Each direction has its own DIS object, so the two may run at once;
-    // with one compute thread they run one after the other.
-    runSideBySide(2, sideBySideThreads(), [&](size_t i) { i == 0 ? forwardWork(*m_dis) : backwardWork(*m_disBackward); });
+    // With one compute thread the two run one after the other on one DIS
+    // object (each calc starts afresh; no initial flow is passed). Side by
+    // side, the backward one gets its own, made when first needed: a DIS
+    // object keeps its image pyramids, about 50 MB at 1280×800.
+    const int threads = sideBySideThreads();
+    if (threads <= 1) {
+        forwardWork(*m_dis);
+        backwardWork(*m_dis);
+        return;
+    }
+    if (!m_disBackward)
+        m_disBackward = cv::DISOpticalFlow::create(cv::DISOpticalFlow::PRESET_MEDIUM);
+    runSideBySide(2, threads, [&](size_t i) { i == 0 ? forwardWork(*m_dis) : backwardWork(*m_disBackward); });
 }
 
 AlignedPair MotionAligner::alignTowardMiddle(const cv::Mat &first, const cv::Mat &second)

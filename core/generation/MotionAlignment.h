@@ -15,8 +15,8 @@
 // - Painted cels (cel mode) are backward-warped (cv::remap): fills must stay
 //   closed, and a colour average of the two warps is the better estimate.
 //
-// Not thread-safe: owns two cv::DISOpticalFlow objects (one per direction,
-// which it runs side by side); use one instance per thread.
+// Not thread-safe: owns up to two cv::DISOpticalFlow objects (one per
+// direction, which it runs side by side); use one instance per thread.
 
 #include "io/Cut.h"
 
@@ -101,12 +101,13 @@ private:
     MotionSettings m_motion;
     cv::Mat flowWith(cv::DISOpticalFlow &dis, const cv::Mat &from, const cv::Mat &to) const;
     // Runs the two side by side (runSideBySide) within the compute-thread
-    // budget; the first gets m_dis, the second m_disBackward.
+    // budget, the first with m_dis, the second with m_disBackward; on one
+    // thread both in turn with m_dis.
     void forwardAndBackward(const std::function<void(cv::DISOpticalFlow &)> &forwardWork,
                             const std::function<void(cv::DISOpticalFlow &)> &backwardWork);
 
     cv::Ptr<cv::DISOpticalFlow> m_dis;         // forward flows (and flow())
-    cv::Ptr<cv::DISOpticalFlow> m_disBackward; // backward flows, measured beside the forward ones
+    cv::Ptr<cv::DISOpticalFlow> m_disBackward; // backward flows beside the forward ones; made when first needed
 };
 
 // Picks the motion settings for one cut from its own drawings: every
