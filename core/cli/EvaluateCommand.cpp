@@ -354,9 +354,6 @@ int runEvaluate(const QStringList &arguments)
         model = std::move(*trained);
     }
 
-    // OpenCV's pool is process-wide (TBB) and training sets it to 1 for its
-    // data thread: give the baselines the same threads as the network.
-    cv::setNumThreads(threadCount > 0 ? threadCount : physicalCoreCount());
     RepeatInterpolator repeat;
     CrossFadeInterpolator crossFade;
     OpticalFlowInterpolator flow;

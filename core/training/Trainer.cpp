@@ -37,7 +37,7 @@ struct Batch {
 class BatchPrefetcher {
 public:
     BatchPrefetcher(TripletSampler sampler, int batchSize, size_t depth)
-        : m_sampler(std::move(sampler)), m_batchSize(batchSize), m_depth(depth)
+        : m_sampler(std::move(sampler)), m_batchSize(batchSize), m_depth(depth), m_openCvThreads(cv::getNumThreads())
     {
         m_thread = std::thread([this] { produce(); });
     }
@@ -49,6 +49,10 @@ public:
         }
         m_cv.notify_all();
         m_thread.join();
+        // produce() set OpenCV's thread count, which is process-wide: give
+        // the rest of the process (the studio's generation after training)
+        // the count it had.
+        cv::setNumThreads(m_openCvThreads);
     }
     Batch pop()
     {
@@ -63,7 +67,8 @@ public:
 private:
     void produce()
     {
-        // One thread for OpenCV here: the training step owns the cores.
+        // One thread for OpenCV while training runs: the training step owns
+        // the cores. (Process-wide; the destructor restores it.)
         cv::setNumThreads(1);
         while (true) {
             {
@@ -95,6 +100,7 @@ private:
     std::condition_variable m_cv;
     std::deque<Batch> m_queue;
     bool m_stop = false;
+    int m_openCvThreads;
     std::thread m_thread;
 };
 

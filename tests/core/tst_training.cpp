@@ -9,6 +9,8 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include <opencv2/core/utility.hpp>
+
 #include <algorithm>
 #include <fstream>
 
@@ -79,6 +81,30 @@ private Q_SLOTS:
         QCOMPARE(h.size(), size_t(12));
         const double early = (h[0] + h[1]) / 2, late = (h[10] + h[11]) / 2;
         QVERIFY2(late < early * 0.8, qPrintable(QStringLiteral("early %1 late %2").arg(early).arg(late)));
+    }
+
+    // The data thread runs OpenCV on one thread while training, and
+    // OpenCV's count is process-wide: the rest of the process (the
+    // studio generating after training) must get its own count back.
+    void trainingGivesOpenCvItsThreadsBack()
+    {
+#if defined(__SANITIZE_THREAD__)
+        constexpr bool underTsan = true;
+#elif defined(__has_feature)
+        constexpr bool underTsan = __has_feature(thread_sanitizer);
+#else
+        constexpr bool underTsan = false;
+#endif
+        if (underTsan) // TBB's uninstrumented hand-overs read as races there (util/SideBySide.h)
+            QSKIP("OpenCV on two threads is not checked under ThreadSanitizer");
+        QTemporaryDir dir;
+        cv::setNumThreads(2);
+        TrainingControl control;
+        const Status s = runTraining(tinyRequest(dir.filePath(QStringLiteral("m.ibm")).toStdString(), 4), control, {});
+        const int after = cv::getNumThreads();
+        test::useTestThreads();
+        QVERIFY2(s.ok(), s.message.c_str());
+        QCOMPARE(after, 2);
     }
 
     // Stop at 20, resume to 30: the resumed run starts at 20 with the saved
