@@ -97,8 +97,6 @@ private:
     // by warpShare.
     cv::Mat celToward(const cv::Mat &drawing, const cv::Mat &flow, double fraction) const;
 
-    DrawingMode m_mode;
-    MotionSettings m_motion;
     cv::Mat flowWith(cv::DISOpticalFlow &dis, const cv::Mat &from, const cv::Mat &to) const;
     // Runs the two side by side (runSideBySide) within the compute-thread
     // budget, the first with m_dis, the second with m_disBackward; on one
@@ -106,6 +104,8 @@ private:
     void forwardAndBackward(const std::function<void(cv::DISOpticalFlow &)> &forwardWork,
                             const std::function<void(cv::DISOpticalFlow &)> &backwardWork);
 
+    DrawingMode m_mode;
+    MotionSettings m_motion;
     cv::Ptr<cv::DISOpticalFlow> m_dis;         // forward flows (and flow())
     cv::Ptr<cv::DISOpticalFlow> m_disBackward; // backward flows beside the forward ones; made when first needed
 };

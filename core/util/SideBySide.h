@@ -15,15 +15,17 @@ namespace ib {
 
 // Runs task(0) … task(count − 1), each exactly once, on up to `threads`
 // threads (the calling thread is one of them); returns when all are done.
-// With threads ≤ 1 they run in order on the calling thread. If tasks throw,
+// With threads ≤ 1, and when called from inside a task (the budget is
+// spent already), they run in order on the calling thread. If tasks throw,
 // the remaining ones are skipped and the first exception is rethrown here,
 // after every thread has stopped.
 // Thread-safety: tasks run concurrently; each must only write what no
 // other task touches.
 void runSideBySide(std::size_t count, int threads, const std::function<void(std::size_t)> &task);
 
-// How many threads runSideBySide's callers in core use; 1 until set.
-// Thread-safe (an atomic).
+// The budget for runSideBySide's callers in core; 1 until set. Thread-safe
+// (an atomic). sideBySideThreads() is what a caller here may use: the
+// budget, or 1 from inside a task.
 void setSideBySideThreads(int threads);
 int sideBySideThreads();
 

@@ -17,6 +17,7 @@
 
 #include <atomic>
 #include <stdexcept>
+#include <thread>
 
 using namespace ib;
 
@@ -416,6 +417,18 @@ private Q_SLOTS:
             thrown = std::string(e.what()) == "task 3";
         }
         QVERIFY(thrown);
+        // From inside a task the budget is spent: nested work runs in order
+        // on the task's own thread.
+        setSideBySideThreads(2);
+        std::atomic<int> nestedOnOtherThreads{0}, nestedBudget{0};
+        runSideBySide(2, sideBySideThreads(), [&](size_t) {
+            nestedBudget += sideBySideThreads();
+            const std::thread::id self = std::this_thread::get_id();
+            runSideBySide(4, 2, [&](size_t) { nestedOnOtherThreads += std::this_thread::get_id() != self; });
+        });
+        test::useTestThreads();
+        QCOMPARE(nestedBudget.load(), 2);
+        QCOMPARE(nestedOnOtherThreads.load(), 0);
     }
 
     // The two directions' flows and calibration's candidates run side by
