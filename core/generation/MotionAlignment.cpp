@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <map>
 #include <vector>
 
 namespace ib {
@@ -151,8 +152,7 @@ cv::Mat MotionAligner::celToward(const cv::Mat &drawing, const cv::Mat &flow, do
     return blended;
 }
 
-namespace {
-MotionSettings calibrateOnDrawings(const std::vector<cv::Mat> &drawings, DrawingMode mode)
+MotionSettings calibrateMotion(const std::vector<cv::Mat> &drawings, DrawingMode mode)
 {
     constexpr size_t kMaxTriplets = 6;
     constexpr double kSwitchMargin = 0.95;
@@ -173,13 +173,32 @@ MotionSettings calibrateOnDrawings(const std::vector<cv::Mat> &drawings, Drawing
         return flows.front();
     const size_t n = std::min(kMaxTriplets, starts.size());
     std::vector<size_t> checked;
+    for (size_t k = 0; k < n; ++k)
+        checked.push_back(starts[k * starts.size() / n]);
+
+    // The checked triplets' drawings, as compared. Every candidate is
+    // described relative to the drawing's size (blur and distance-field
+    // reach as a share of the shorter side, warp shares), so a large scan
+    // is compared on smaller copies and the pick carries over: at full size
+    // nine A4 scans at 300 dpi took about a minute on one core.
+    const int shorterSide = std::min(drawings.front().cols, drawings.front().rows);
+    const double scale = shorterSide > kCalibrationShorterSide ? double(kCalibrationShorterSide) / shorterSide : 1.0;
+    std::map<size_t, cv::Mat> compared;
+    for (size_t i : checked) {
+        for (size_t j : {i, i + 1, i + 2}) {
+            if (compared.count(j))
+                continue;
+            if (scale < 1.0)
+                cv::resize(drawings[j], compared[j], cv::Size(), scale, scale, cv::INTER_AREA);
+            else
+                compared[j] = drawings[j];
+        }
+    }
     std::vector<cv::Mat> crossFades; // cels: the same for every flow
-    for (size_t k = 0; k < n; ++k) {
-        const size_t i = starts[k * starts.size() / n];
-        checked.push_back(i);
-        if (mode != DrawingMode::Scan) {
+    if (mode != DrawingMode::Scan) {
+        for (size_t i : checked) {
             cv::Mat crossFade;
-            cv::addWeighted(drawings[i], 0.5, drawings[i + 2], 0.5, 0.0, crossFade);
+            cv::addWeighted(compared.at(i), 0.5, compared.at(i + 2), 0.5, 0.0, crossFade);
             crossFades.push_back(crossFade);
         }
     }
@@ -196,15 +215,15 @@ MotionSettings calibrateOnDrawings(const std::vector<cv::Mat> &drawings, Drawing
         const MotionSettings &flow = flows[task / checked.size()];
         const size_t k = task % checked.size();
         const size_t i = checked[k];
-        const cv::Mat &target = drawings[i + 1];
+        const cv::Mat &first = compared.at(i), &target = compared.at(i + 1), &last = compared.at(i + 2);
         std::vector<double> &scores = taskScores[task];
         MotionAligner aligner(mode, flow);
         if (mode == DrawingMode::Scan) {
             // Line art is judged on the first drawing moved alone.
-            scores = {chamferTerms(aligner.firstTowardMiddle(drawings[i], drawings[i + 2]), target, kLineThreshold).chamfer()};
+            scores = {chamferTerms(aligner.firstTowardMiddle(first, last), target, kLineThreshold).chamfer()};
             return;
         }
-        const AlignedPair pair = aligner.alignTowardMiddle(drawings[i], drawings[i + 2]);
+        const AlignedPair pair = aligner.alignTowardMiddle(first, last);
         cv::Mat warpMean;
         cv::addWeighted(pair.first, 0.5, pair.second, 0.5, 0.0, warpMean);
         for (double share : sharesOf(flow)) {
@@ -236,26 +255,6 @@ MotionSettings calibrateOnDrawings(const std::vector<cv::Mat> &drawings, Drawing
     }
     return bestScore < kSwitchMargin * defaultScore ? best : flows.front();
 }
-} // namespace
-
-MotionSettings calibrateMotion(const std::vector<cv::Mat> &drawings, DrawingMode mode)
-{
-    // Every candidate is described relative to the drawing's size (blur and
-    // distance-field reach as a share of the shorter side, warp shares), so
-    // a large scan is compared on smaller copies and the pick carries over:
-    // at full size nine A4 scans at 300 dpi took about a minute on one core.
-    if (drawings.empty())
-        return calibrateOnDrawings(drawings, mode);
-    const int shorterSide = std::min(drawings.front().cols, drawings.front().rows);
-    if (shorterSide <= kCalibrationShorterSide)
-        return calibrateOnDrawings(drawings, mode);
-    const double scale = double(kCalibrationShorterSide) / shorterSide;
-    std::vector<cv::Mat> smaller(drawings.size());
-    for (size_t i = 0; i < drawings.size(); ++i)
-        cv::resize(drawings[i], smaller[i], cv::Size(), scale, scale, cv::INTER_AREA);
-    return calibrateOnDrawings(smaller, mode);
-}
-
 cv::Mat MotionAligner::firstTowardMiddle(const cv::Mat &first, const cv::Mat &second)
 {
     const cv::Mat forward = flow(first, second);

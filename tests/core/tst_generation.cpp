@@ -38,6 +38,14 @@ public:
     }
     std::string name() const override { return "recording"; }
 };
+// A black ring outline on white, centred at (cx, height / 2), for the
+// calibration tests; `scale` multiplies the 128 × 96 drawing and the ring.
+cv::Mat ringDrawing(double cx, int scale = 1)
+{
+    cv::Mat m(96 * scale, 128 * scale, CV_32FC3, cv::Scalar::all(1.0));
+    cv::circle(m, cv::Point(int(cx), 48 * scale), 20 * scale, cv::Scalar::all(0.0), 3 * scale, cv::LINE_AA);
+    return m;
+}
 cv::Mat tagged(float id)
 {
     cv::Mat m(16, 16, CV_32FC3, cv::Scalar::all(1.0));
@@ -380,11 +388,7 @@ private Q_SLOTS:
     // before them (timed like a game sprite): holding is exact and must win.
     void calibrationPicksMotionOrHold()
     {
-        auto ring = [](double cx) {
-            cv::Mat m(96, 128, CV_32FC3, cv::Scalar::all(1.0));
-            cv::circle(m, cv::Point(int(cx), 48), 20, cv::Scalar::all(0.0), 3, cv::LINE_AA);
-            return m;
-        };
+        auto ring = [](double cx) { return ringDrawing(cx); };
         const std::vector<cv::Mat> moving{ring(30), ring(40), ring(50), ring(60), ring(70)};
         QVERIFY(calibrateMotion(moving, DrawingMode::Scan).flow != MotionFlow::Hold);
         const std::vector<cv::Mat> held{ring(30), ring(30), ring(60), ring(60), ring(90)};
@@ -474,11 +478,7 @@ private Q_SLOTS:
     void calibrationOfLargeDrawingsFollowsTheCut()
     {
         QVERIFY(768 > kCalibrationShorterSide);
-        auto ring = [](double cx) {
-            cv::Mat m(768, 1024, CV_32FC3, cv::Scalar::all(1.0));
-            cv::circle(m, cv::Point(int(cx), 384), 160, cv::Scalar::all(0.0), 24, cv::LINE_AA);
-            return m;
-        };
+        auto ring = [](double cx) { return ringDrawing(cx, 8); };
         const std::vector<cv::Mat> moving{ring(240), ring(320), ring(400), ring(480), ring(560)};
         QVERIFY(calibrateMotion(moving, DrawingMode::Scan).flow != MotionFlow::Hold);
         QVERIFY(calibrateMotion(moving, DrawingMode::Cel).flow != MotionFlow::Hold);
