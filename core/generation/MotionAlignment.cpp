@@ -129,27 +129,63 @@ void MotionAligner::forwardAndBackward(const std::function<void(cv::DISOpticalFl
 
 AlignedPair MotionAligner::alignTowardMiddle(const cv::Mat &first, const cv::Mat &second)
 {
+    if (m_mode != DrawingMode::Scan) {
+        cv::Mat forward, backward;
+        bothFlows(first, second, &forward, &backward);
+        return celsToward(first, second, forward, backward, 0.5);
+    }
     AlignedPair pair;
-    forwardAndBackward(
-        [&](cv::DISOpticalFlow &dis) {
-            const cv::Mat forward = flowWith(dis, first, second);
-            pair.first = m_mode == DrawingMode::Scan ? moveLinesByFlow(first, forward, 0.5) : celToward(first, forward, 0.5);
-        },
-        [&](cv::DISOpticalFlow &dis) {
-            const cv::Mat backward = flowWith(dis, second, first);
-            pair.second = m_mode == DrawingMode::Scan ? moveLinesByFlow(second, backward, 0.5) : celToward(second, backward, 0.5);
-        });
+    forwardAndBackward([&](cv::DISOpticalFlow &dis) { pair.first = moveLinesByFlow(first, flowWith(dis, first, second), 0.5); },
+                       [&](cv::DISOpticalFlow &dis) { pair.second = moveLinesByFlow(second, flowWith(dis, second, first), 0.5); });
     return pair;
 }
 
-cv::Mat MotionAligner::celToward(const cv::Mat &drawing, const cv::Mat &flow, double fraction) const
+void MotionAligner::bothFlows(const cv::Mat &first, const cv::Mat &second, cv::Mat *forward, cv::Mat *backward)
 {
-    const cv::Mat warped = warpByFlow(drawing, flow, fraction);
-    if (m_motion.warpShare >= 1.0)
-        return warped;
-    cv::Mat blended;
-    cv::addWeighted(warped, m_motion.warpShare, drawing, 1.0 - m_motion.warpShare, 0.0, blended);
-    return blended;
+    forwardAndBackward([&](cv::DISOpticalFlow &dis) { *forward = flowWith(dis, first, second); },
+                       [&](cv::DISOpticalFlow &dis) { *backward = flowWith(dis, second, first); });
+}
+
+AlignedPair MotionAligner::celsToward(const cv::Mat &first, const cv::Mat &second, const cv::Mat &forward, const cv::Mat &backward,
+                                      double fraction) const
+{
+    // Each cel moved forward along its own flow, the two side by side, with
+    // the destinations each one reached.
+    cv::Mat movedFirst, movedSecond, reachedFirst, reachedSecond;
+    runSideBySide(2, sideBySideThreads(), [&](size_t i) {
+        if (i == 0)
+            movedFirst = moveByFlow(first, forward, fraction, &reachedFirst);
+        else
+            movedSecond = moveByFlow(second, backward, 1.0 - fraction, &reachedSecond);
+    });
+
+    // Where a cel's own pixels did not reach (a limb uncovers what was
+    // behind it), the other cel's moved pixels stand in, and where neither
+    // did, the cross-fade. So (1 − t) × first + t × second is, per pixel,
+    // the weighted mean of the moved cels that reached it.
+    cv::Mat crossFade;
+    cv::addWeighted(first, 1.0 - fraction, second, fraction, 0.0, crossFade);
+    AlignedPair pair{crossFade.clone(), crossFade.clone()};
+    for (int y = 0; y < first.rows; ++y) {
+        const cv::Vec3f *a = movedFirst.ptr<cv::Vec3f>(y), *b = movedSecond.ptr<cv::Vec3f>(y);
+        const uchar *ra = reachedFirst.ptr<uchar>(y), *rb = reachedSecond.ptr<uchar>(y);
+        cv::Vec3f *p = pair.first.ptr<cv::Vec3f>(y), *q = pair.second.ptr<cv::Vec3f>(y);
+        for (int x = 0; x < first.cols; ++x) {
+            if (ra[x])
+                p[x] = a[x];
+            else if (rb[x])
+                p[x] = b[x];
+            if (rb[x])
+                q[x] = b[x];
+            else if (ra[x])
+                q[x] = a[x];
+        }
+    }
+    if (m_motion.warpShare < 1.0) {
+        cv::addWeighted(pair.first, m_motion.warpShare, first, 1.0 - m_motion.warpShare, 0.0, pair.first);
+        cv::addWeighted(pair.second, m_motion.warpShare, second, 1.0 - m_motion.warpShare, 0.0, pair.second);
+    }
+    return pair;
 }
 
 MotionSettings calibrateMotion(const std::vector<cv::Mat> &drawings, DrawingMode mode)
@@ -257,8 +293,9 @@ MotionSettings calibrateMotion(const std::vector<cv::Mat> &drawings, DrawingMode
 }
 cv::Mat MotionAligner::firstTowardMiddle(const cv::Mat &first, const cv::Mat &second)
 {
-    const cv::Mat forward = flow(first, second);
-    return m_mode == DrawingMode::Scan ? moveLinesByFlow(first, forward, 0.5) : celToward(first, forward, 0.5);
+    if (m_mode != DrawingMode::Scan)
+        return alignTowardMiddle(first, second).first;
+    return moveLinesByFlow(first, flow(first, second), 0.5);
 }
 
 std::vector<cv::Mat> MotionAligner::inbetweensAt(const cv::Mat &first, const cv::Mat &second, const std::vector<double> &fractions)
@@ -286,13 +323,11 @@ std::vector<cv::Mat> MotionAligner::inbetweensAt(const cv::Mat &first, const cv:
         return out;
     }
     cv::Mat forward, backward;
-    forwardAndBackward([&](cv::DISOpticalFlow &dis) { forward = flowWith(dis, first, second); },
-                       [&](cv::DISOpticalFlow &dis) { backward = flowWith(dis, second, first); });
+    bothFlows(first, second, &forward, &backward);
     for (size_t k = 0; k < fractions.size(); ++k) {
         const double t = fractions[k];
-        cv::Mat mixed;
-        cv::addWeighted(celToward(first, forward, t), 1.0 - t, celToward(second, backward, 1.0 - t), t, 0.0, mixed);
-        out[k] = mixed;
+        const AlignedPair pair = celsToward(first, second, forward, backward, t);
+        cv::addWeighted(pair.first, 1.0 - t, pair.second, t, 0.0, out[k]);
     }
     return out;
 }
@@ -313,7 +348,9 @@ cv::Mat warpByFlow(const cv::Mat &image, const cv::Mat &flow, double fraction)
     return out;
 }
 
-cv::Mat moveLinesByFlow(const cv::Mat &image, const cv::Mat &flow, double fraction)
+cv::Mat moveLinesByFlow(const cv::Mat &image, const cv::Mat &flow, double fraction) { return moveByFlow(image, flow, fraction, nullptr); }
+
+cv::Mat moveByFlow(const cv::Mat &image, const cv::Mat &flow, double fraction, cv::Mat *reached)
 {
     CV_Assert(image.type() == CV_32FC3 && flow.type() == CV_32FC2 && flow.size() == image.size());
     const int W = image.cols, H = image.rows;
@@ -344,6 +381,8 @@ cv::Mat moveLinesByFlow(const cv::Mat &image, const cv::Mat &flow, double fracti
             }
         }
     }
+    if (reached)
+        cv::compare(darkness, kNothingLanded, *reached, cv::CMP_GT);
 
     // 2. Destinations nothing reached (where the flow stretches a line, or
     //    uncovers paper) take the Gaussian-weighted mean source of their
@@ -411,8 +450,11 @@ cv::Mat moveLinesByFlow(const cv::Mat &image, const cv::Mat &flow, double fracti
                 const cv::Vec2f f = flowAt(px, py);
                 const float mx = px + k * f[0] - float(x), my = py + k * f[1] - float(y);
                 const int nx = int(std::floor(px + 0.5f)), ny = int(std::floor(py + 0.5f));
-                if (mx * mx + my * my <= kMaxMiss * kMaxMiss && nx >= 0 && nx < W && ny >= 0 && ny < H)
+                if (mx * mx + my * my <= kMaxMiss * kMaxMiss && nx >= 0 && nx < W && ny >= 0 && ny < H) {
                     out.at<cv::Vec3f>(y, x) = image.at<cv::Vec3f>(ny, nx);
+                    if (reached)
+                        reached->at<uchar>(y, x) = 255;
+                }
                 break;
             }
         }

@@ -12,8 +12,14 @@
 //   is the flow of the paper beside it, and smears or doubles the line.
 //   Moving each pixel by its own flow keeps lines at their weight, and
 //   paper stays exactly white where no line lands.
-// - Painted cels (cel mode) are backward-warped (cv::remap): fills must stay
-//   closed, and a colour average of the two warps is the better estimate.
+// - Painted cels (cel mode) are moved forward the same way, both toward
+//   each other; where one cel's pixels reach nothing (what a moving limb
+//   uncovers), the other's stand in, and the inbetween is the two moved
+//   cels' mean (blended with the cross-fade by the cut's warp share).
+//   Backward warping (the optical-flow baseline) tore and ghosted moving
+//   parts the same way it smears lines: measured 0.1 dB better on average
+//   over the shared colour sequences, and 1.1 dB on `synfig_eye_open`
+//   (docs/quality.md).
 //
 // Not thread-safe: owns up to two cv::DISOpticalFlow objects (one per
 // direction, which it runs side by side); use one instance per thread.
@@ -72,7 +78,8 @@ public:
     cv::Mat flow(const cv::Mat &from, const cv::Mat &to);
 
     AlignedPair alignTowardMiddle(const cv::Mat &first, const cv::Mat &second);
-    // alignTowardMiddle(first, second).first alone: one flow instead of two.
+    // alignTowardMiddle(first, second).first alone; for line art one flow
+    // instead of two (a cel's holes are filled from the other cel).
     cv::Mat firstTowardMiddle(const cv::Mat &first, const cv::Mat &second);
 
     // Inbetweens of one pair at `fractions` of the way from first to second,
@@ -81,8 +88,8 @@ public:
     // moved fraction × flow, beyond ½ the second's moved back (1 − fraction)
     // × its flow: the nearer drawing has the lines the inbetween shows (a
     // lid that closes, a hand that turns) and the shorter, surer move. Cels:
-    // (1 − fraction) × the first warped forward plus fraction × the second
-    // warped back, each blended with itself by the warp share. At ½ this is
+    // (1 − fraction) × the first moved forward plus fraction × the second
+    // moved back, each blended with itself by the warp share. At ½ this is
     // firstTowardMiddle (line art) and the mean of alignTowardMiddle (cels),
     // pixel for pixel.
     std::vector<cv::Mat> inbetweensAt(const cv::Mat &first, const cv::Mat &second, const std::vector<double> &fractions);
@@ -93,9 +100,14 @@ public:
     static double defaultBlur(DrawingMode mode);
 
 private:
-    // A cel moved `fraction` of the way along `flow`, blended with itself
-    // by warpShare.
-    cv::Mat celToward(const cv::Mat &drawing, const cv::Mat &flow, double fraction) const;
+    // The two cels moved `fraction` of the way toward each other along
+    // their flows (moveByFlow), each with the other's moved pixels where
+    // its own reached nothing and the cross-fade where neither did, then
+    // blended with itself by warpShare. (1 − fraction) × first + fraction ×
+    // second is the inbetween.
+    AlignedPair celsToward(const cv::Mat &first, const cv::Mat &second, const cv::Mat &forward, const cv::Mat &backward,
+                           double fraction) const;
+    void bothFlows(const cv::Mat &first, const cv::Mat &second, cv::Mat *forward, cv::Mat *backward);
 
     cv::Mat flowWith(cv::DISOpticalFlow &dis, const cv::Mat &from, const cv::Mat &to) const;
     // Runs the two side by side (runSideBySide) within the compute-thread
@@ -138,6 +150,12 @@ cv::Mat warpByFlow(const cv::Mat &image, const cv::Mat &flow, double fraction);
 // line moved away. Values are copied, never blended, so lines keep their
 // darkness and weight; what nothing reaches is white.
 cv::Mat moveLinesByFlow(const cv::Mat &image, const cv::Mat &flow, double fraction);
+
+// moveLinesByFlow, and in `reached` (CV_8U, 255 or 0) the destinations that
+// took a value: where a pixel landed, or a hole's sample passed the check.
+// What is white elsewhere is not the drawing's paper but nothing at all,
+// which cels fill from the other cel.
+cv::Mat moveByFlow(const cv::Mat &image, const cv::Mat &flow, double fraction, cv::Mat *reached);
 
 // Returns near-white paper to white and keeps lines as dark as the inputs:
 // grey values above `paperLevel` become 1, darker ones are stretched so that
