@@ -17,9 +17,9 @@
 //   uncovers), the other's stand in, and the inbetween is the two moved
 //   cels' mean (blended with the cross-fade by the cut's warp share).
 //   Backward warping (the optical-flow baseline) tore and ghosted moving
-//   parts the same way it smears lines: measured 0.1 dB better on average
-//   over the shared colour sequences, and 1.1 dB on `synfig_eye_open`
-//   (docs/quality.md).
+//   parts the same way it smears lines. Moving them forward measured
+//   0.12 dB better on average over the shared colour sequences at ×2, and
+//   0.87 dB on `synfig_eye_open` (docs/quality.md, "Cels moved forward").
 //
 // Not thread-safe: owns up to two cv::DISOpticalFlow objects (one per
 // direction, which it runs side by side); use one instance per thread.

@@ -513,6 +513,34 @@ private Q_SLOTS:
         QCOMPARE(a.at<cv::Vec3f>(32, 53)[1], 1.0f);
     }
 
+    // A cel part that moves further than its own radius: moved forward,
+    // each pixel by its own flow, the two cels meet where the real middle
+    // drawing has the disc; the backward warp (which samples the flow at
+    // the destination, where the first cel is still paper) tears it.
+    void celsMoveForwardWithTheirOwnFlow()
+    {
+        auto disc = [](int cx) {
+            cv::Mat m(96, 160, CV_32FC3, cv::Scalar::all(1.0));
+            cv::circle(m, cv::Point(cx, 48), 14, cv::Scalar(0.9, 0.2, 0.1), cv::FILLED, cv::LINE_AA);
+            return m;
+        };
+        const cv::Mat a = disc(58), middle = disc(70), b = disc(82);
+        MotionAligner aligner(DrawingMode::Cel, MotionSettings{MotionFlow::Blur, 0.005, 1.0});
+        const cv::Mat inbetween = aligner.inbetweensAt(a, b, {0.5}).front();
+        const cv::Mat forward = aligner.flow(a, b), backward = aligner.flow(b, a);
+        cv::Mat warped;
+        cv::addWeighted(warpByFlow(a, forward, 0.5), 0.5, warpByFlow(b, backward, 0.5), 0.5, 0.0, warped);
+        const double movedError = cv::norm(inbetween, middle, cv::NORM_L1) / double(middle.total());
+        const double warpedError = cv::norm(warped, middle, cv::NORM_L1) / double(middle.total());
+        qInfo("mean absolute error against the real middle: moved %.5f, backward-warped %.5f", movedError, warpedError);
+        QVERIFY(movedError < 0.5 * warpedError);
+        // The disc's centre and both edges are the disc's colour; where the
+        // first cel's disc was and the middle's is not, paper.
+        for (int x : {60, 70, 80})
+            QVERIFY(std::abs(inbetween.at<cv::Vec3f>(48, x)[1] - 0.2f) < 0.05f);
+        QVERIFY(inbetween.at<cv::Vec3f>(48, 50)[1] > 0.95f);
+    }
+
     // Cel calibration: a disc that moves is inbetweened by the flow alone
     // (any share of the cross-fade leaves a ghost at both ends); a disc
     // that fades from red to blue in place is the cross-fade exactly.
