@@ -4,3 +4,8 @@
 # drawings can be rebuilt and their origin is on record.
 add_executable(make-sample-cut make_sample_cut.cpp)
 target_link_libraries(make-sample-cut PRIVATE core)
+
+# Renders one synthetic evaluation sequence (random scene, exact frames,
+# info.json with the command that rebuilds it) for `inbetween evaluate`.
+add_executable(make-synthetic-sequence make_synthetic_sequence.cpp)
+target_link_libraries(make-synthetic-sequence PRIVATE core)

@@ -235,10 +235,10 @@ std::string xdtsOnTwos(int drawings)
         + "]}]}],\"timeTableHeaders\":[{\"fieldId\":0,\"names\":[\"A\"]}]}],\"version\":5}\n";
 }
 
-int usage()
+int usage(int code = 2)
 {
-    std::fprintf(stderr, "usage: make-sample-cut OUTDIR [--frames N] [--width W] [--height H]\n");
-    return 2;
+    std::fprintf(code ? stderr : stdout, "usage: make-sample-cut OUTDIR [--frames N] [--width W] [--height H]\n");
+    return code;
 }
 
 } // namespace
@@ -247,6 +247,8 @@ int main(int argc, char **argv)
 {
     if (argc < 2)
         return usage();
+    if (std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h")
+        return usage(0);
     std::filesystem::path out = argv[1];
     int frames = 9, width = 1280, height = 800;
     for (int i = 2; i < argc; ++i) {
