@@ -47,7 +47,7 @@ bool parseMotionFlow(const std::string &name, MotionFlow *out);
 struct MotionSettings {
     MotionFlow flow = MotionFlow::Blur;
     double blur = 0; // fraction of the shorter side; 0: the mode's default
-    // Cels only: each aligned drawing is warpShare × its warp plus
+    // Cels only: each aligned drawing is warpShare × its move plus
     // (1 − warpShare) × the drawing itself, so the mean of the pair is that
     // blend of the optical-flow inbetween and the cross-fade. Where the flow
     // is unsure, the blend's errors partly cancel (PSNR), and a per-cut
