@@ -11,6 +11,7 @@
 // units (0.02 ≈ 10 px on a 512 px frame); --scan adds the look of a scanned
 // sheet (paper tone, grain, softness, grey ink).
 
+#include "io/AtomicFile.h"
 #include "synthetic/SyntheticAnimation.h"
 
 #include <opencv2/imgcodecs.hpp>
@@ -19,7 +20,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <string>
 
 namespace {
@@ -29,22 +29,6 @@ int usage(int code)
     std::fprintf(code ? stderr : stdout,
                  "usage: make-synthetic-sequence OUTDIR [--seed N] [--style line|cel] [--scan] [--frames N] [--size PX] [--motion M]\n");
     return code;
-}
-
-// Writes `text` to `path` through a temporary file, so an interrupted run
-// leaves no half-written file under the final name.
-bool writeText(const std::filesystem::path &path, const std::string &text)
-{
-    const std::filesystem::path temporary = path.string() + ".part";
-    {
-        std::ofstream out(temporary, std::ios::binary);
-        out << text;
-        if (!out)
-            return false;
-    }
-    std::error_code ec;
-    std::filesystem::rename(temporary, path, ec);
-    return !ec;
 }
 
 } // namespace
@@ -116,8 +100,9 @@ int main(int argc, char **argv)
                              + "  \"frames\": " + std::to_string(frames) + ",\n" + "  \"size\": [" + std::to_string(size) + ", "
                              + std::to_string(size) + "],\n" + "  \"max_motion_per_frame\": " + motion + ",\n"
                              + "  \"method\": \"" + command + "\"\n}\n";
-    if (!writeText(out / "info.json", info)) {
-        std::fprintf(stderr, "cannot write %s\n", (out / "info.json").string().c_str());
+    const ib::Status written = ib::writeFileAtomic(out / "info.json", info);
+    if (!written.ok()) {
+        std::fprintf(stderr, "%s\n", written.message.c_str());
         return 1;
     }
     std::printf("wrote %d frames (%dx%d) and info.json to %s\n", frames, size, size, out.string().c_str());

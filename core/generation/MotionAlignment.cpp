@@ -165,7 +165,7 @@ AlignedPair MotionAligner::celsToward(const cv::Mat &first, const cv::Mat &secon
     // the weighted mean of the moved cels that reached it.
     cv::Mat crossFade;
     cv::addWeighted(first, 1.0 - fraction, second, fraction, 0.0, crossFade);
-    AlignedPair pair{crossFade.clone(), crossFade.clone()};
+    AlignedPair pair{crossFade, crossFade.clone()};
     for (int y = 0; y < first.rows; ++y) {
         const cv::Vec3f *a = movedFirst.ptr<cv::Vec3f>(y), *b = movedSecond.ptr<cv::Vec3f>(y);
         const uchar *ra = reachedFirst.ptr<uchar>(y), *rb = reachedSecond.ptr<uchar>(y);
