@@ -466,6 +466,10 @@ void MainWindow::createActions()
         m_rhythmGroup->addAction(a);
     }
 
+    add(QStringLiteral("markInbetween"), tr("&Inbetween Here (○)"), {QKeySequence(Qt::Key_I)}, [this] { markInbetweenHere(); })
+        ->setToolTip(tr("Write or take away a ○ at this frame: the inbetween goes exactly there, a quarter, half or three "
+                        "quarters of the way to the next drawing as the frame lies in the hold"));
+
     add(QStringLiteral("generate2"), tr("Generate ×&2"), {QKeySequence(Qt::CTRL | Qt::Key_2)}, [this] { generate(2); });
     add(QStringLiteral("generate4"), tr("Generate ×&4"), {QKeySequence(Qt::CTRL | Qt::Key_4)}, [this] { generate(4); });
     add(QStringLiteral("cancelGeneration"), tr("&Cancel Generation"), {}, [this] { cancelGeneration(); });
@@ -532,7 +536,13 @@ void MainWindow::createMenus()
     for (int r = 1; r <= 3; ++r)
         timing->addAction(action(QStringLiteral("rhythm%1").arg(r)));
     timing->addSeparator();
+    timing->addAction(action(QStringLiteral("markInbetween")));
+    timing->addSeparator();
     timing->addAction(action(QStringLiteral("importXdts")));
+
+    // Right-click on a cell: what can be written there.
+    m_sheetView->setContextMenuPolicy(Qt::ActionsContextMenu);
+    m_sheetView->addAction(action(QStringLiteral("markInbetween")));
 
     QMenu *model = menuBar()->addMenu(tr("&Inbetweens"));
     model->addAction(action(QStringLiteral("generate2")));
@@ -814,10 +824,13 @@ void MainWindow::setRhythm(int framesPerDrawing)
 {
     if (!m_session.isOpen())
         return;
-    if (!m_session.xdtsPath().isEmpty() && m_options.interactive
+    const bool fromFile = !m_session.xdtsPath().isEmpty();
+    if ((fromFile || m_session.sheet().hasTicks()) && m_options.interactive
         && QMessageBox::question(this, tr("Replace the timing?"),
-                                 tr("The timing comes from %1. Replace it by one drawing every %n frame(s)?", "", framesPerDrawing)
-                                     .arg(QFileInfo(m_session.xdtsPath()).fileName()))
+                                 fromFile ? tr("The timing comes from %1. Replace it by one drawing every %n frame(s)?", "", framesPerDrawing)
+                                                .arg(QFileInfo(m_session.xdtsPath()).fileName())
+                                          : tr("The sheet has ○ marks. Replace it by one drawing every %n frame(s), without marks?", "",
+                                               framesPerDrawing))
                != QMessageBox::Yes) {
         for (int r = 1; r <= 3; ++r)
             action(QStringLiteral("rhythm%1").arg(r))->setChecked(false);
@@ -829,6 +842,52 @@ void MainWindow::setRhythm(int framesPerDrawing)
     refreshSheet();
     showFrame();
     markDirty();
+}
+
+void MainWindow::markInbetweenHere()
+{
+    if (!m_session.isOpen() || m_generation->running())
+        return;
+    if (&m_session.displaySheet(m_showGenerated) != &m_session.sheet()) {
+        setStatus(tr("Marks go on the drawings' timing: turn off Show Generated first"));
+        return;
+    }
+    Timesheet sheet = m_session.sheet();
+    const Status toggled = toggleInbetweenMark(sheet, m_column, m_frame);
+    if (!toggled.ok()) {
+        setStatus(fromStd(toggled.message));
+        return;
+    }
+    const Cell &cell = sheet.columns[size_t(m_column)].cells[size_t(m_frame)];
+    QString message;
+    if (cell.mark == CellMark::Tick1) {
+        const Result<MarkTarget> target = inbetweenMarkTarget(sheet, m_column, m_frame);
+        const QString fraction = target->fraction < 0.5 ? QStringLiteral("¼") : target->fraction > 0.5 ? QStringLiteral("¾") : QStringLiteral("½");
+        int marks = 0;
+        for (const Column &column : sheet.columns)
+            for (const Cell &c : column.cells)
+                marks += c.mark == CellMark::Tick1 ? 1 : 0;
+        message = tr("○ at frame %1: the inbetween %2 of the way from %3 to %4. Inbetweens now go only where the sheet has ○ "
+                     "(%n mark(s)).", "", marks)
+                      .arg(sheetRowNumber(m_frame))
+                      .arg(fraction, fromStd(target->from), fromStd(target->to));
+    } else {
+        message = sheet.hasTicks() ? tr("○ taken away at frame %1.").arg(sheetRowNumber(m_frame))
+                                   : tr("○ taken away at frame %1. No ○ left: inbetweens go between every two drawings again.")
+                                         .arg(sheetRowNumber(m_frame));
+    }
+    if (!m_session.xdtsPath().isEmpty())
+        message += QLatin1Char(' ') + tr("The timing is kept in the project from now on; %1 is left as it was.")
+                                          .arg(QFileInfo(m_session.xdtsPath()).fileName());
+    m_session.setSheet(std::move(sheet));
+    m_session.setGeneration(m_session.factor(), m_session.generatedFolder());
+    for (QAction *a : m_rhythmGroup->actions())
+        a->setChecked(false);
+    refreshSheet();
+    showFrame();
+    markDirty();
+    m_projectExists = true;
+    setStatus(message);
 }
 
 void MainWindow::addRecent(const QString &path)
@@ -1244,6 +1303,7 @@ void MainWindow::updateActions()
         action(QLatin1String(name))->setEnabled(open);
     for (int r = 1; r <= 3; ++r)
         action(QStringLiteral("rhythm%1").arg(r))->setEnabled(open && !busy);
+    action(QStringLiteral("markInbetween"))->setEnabled(open && !busy);
     action(QStringLiteral("generate2"))->setEnabled(open && !busy);
     action(QStringLiteral("generate4"))->setEnabled(open && !busy);
     action(QStringLiteral("cancelGeneration"))->setEnabled(busy);

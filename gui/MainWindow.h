@@ -95,6 +95,9 @@ public Q_SLOTS:
     void setShowGenerated(bool show);
     void setActiveColumn(int column);
     void setRhythm(int framesPerDrawing);
+    // Writes or takes away the ○ (inbetween here) at the current frame of
+    // the active column, on the drawings' timing.
+    void markInbetweenHere();
     void startTraining();
     void pauseTraining();
     void resumeTraining();

@@ -259,13 +259,15 @@ void TimesheetView::paintEvent(QPaintEvent *)
 
 void TimesheetView::mousePressEvent(QMouseEvent *event)
 {
-    if (event->button() != Qt::LeftButton)
+    // The right button picks the cell too, so that its context menu acts
+    // on the cell under the pointer.
+    if (event->button() != Qt::LeftButton && event->button() != Qt::RightButton)
         return QAbstractScrollArea::mousePressEvent(event);
     const QPoint pos = event->position().toPoint();
     const int frame = frameAt(pos.y());
     if (frame < 0)
         return;
-    m_dragging = true;
+    m_dragging = event->button() == Qt::LeftButton;
     const int column = columnAt(pos.x());
     if (column >= 0 && column != m_activeColumn) {
         setActiveColumn(column);

@@ -4,7 +4,8 @@
 // cel with the drawing number where it changes and a hold line below it,
 // ○/● marks, × for an empty cel, generated inbetweens in their own colour
 // (hatched while not generated yet), and the current frame highlighted.
-// Click or drag on the sheet to scrub. GUI thread only.
+// Click or drag on the sheet to scrub; a right-click picks the cell and
+// opens the actions added to the view. GUI thread only.
 
 #include "timing/Timesheet.h"
 

@@ -1560,6 +1560,34 @@ Run &apos;inbetween COMMAND --help&apos; for the options of a command.</source>
         <source>Column %1 names a drawing with more than %2 characters</source>
         <translation>列 %1 に %2 文字を超えるセル番号があります</translation>
     </message>
+    <message>
+        <source>Frame %1 of column %2</source>
+        <translation>%2 列の %1 コマ目</translation>
+    </message>
+    <message>
+        <source>%1: outside the sheet</source>
+        <translation>%1: シートの外です</translation>
+    </message>
+    <message>
+        <source>%1: an empty cel, there is no drawing to inbetween from</source>
+        <translation>%1: 空セルです。中割りの元になる絵がありません</translation>
+    </message>
+    <message>
+        <source>%1: already a generated inbetween</source>
+        <translation>%1: すでに生成された中割りです</translation>
+    </message>
+    <message>
+        <source>%1: drawing %2 starts here; mark a frame it is held on, where the inbetween is to be shown</source>
+        <translation>%1: ここから絵 %2 が始まります。中割りを見せたい、絵が止まっているコマに印を付けてください</translation>
+    </message>
+    <message>
+        <source>%1: no other drawing follows drawing %2, so there is nothing to inbetween toward</source>
+        <translation>%1: 絵 %2 の後に別の絵がないため、中割りの行き先がありません</translation>
+    </message>
+    <message>
+        <source>The sheet has no column %1</source>
+        <translation>シートに %1 列目はありません</translation>
+    </message>
 </context>
 <context>
     <name>Trainer</name>
@@ -2444,6 +2472,42 @@ Run &apos;inbetween COMMAND --help&apos; for the options of a command.</source>
     <message>
         <source>Generating ×%1 from motion alone (no model yet): the drawings moved along optical flow</source>
         <translation>動きだけから ×%1 を生成しています（モデルなし）：オプティカルフローに沿って絵を移動</translation>
+    </message>
+    <message>
+        <source>&amp;Inbetween Here (○)</source>
+        <translation>ここに中割り (○)(&amp;I)</translation>
+    </message>
+    <message>
+        <source>Write or take away a ○ at this frame: the inbetween goes exactly there, a quarter, half or three quarters of the way to the next drawing as the frame lies in the hold</source>
+        <translation>このコマに ○ を付ける／外す: 中割りはちょうどここに入り、止めの中でのコマの位置に応じて次の絵までの 1/4、1/2、3/4 の位置になります</translation>
+    </message>
+    <message numerus="yes">
+        <source>The sheet has ○ marks. Replace it by one drawing every %n frame(s), without marks?</source>
+        <translation>
+            <numerusform>シートには ○ の印があります。印なしで %n コマ打ちに置き換えますか？</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Marks go on the drawings&apos; timing: turn off Show Generated first</source>
+        <translation>印は絵のタイミングに付けます。先に「生成した中割りを表示」をオフにしてください</translation>
+    </message>
+    <message numerus="yes">
+        <source>○ at frame %1: the inbetween %2 of the way from %3 to %4. Inbetweens now go only where the sheet has ○ (%n mark(s)).</source>
+        <translation>
+            <numerusform>%1 コマ目に ○: %3 から %4 への %2 の位置の中割りです。これからは中割りはシートの ○ の所だけに入ります（印 %n 個）。</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>○ taken away at frame %1.</source>
+        <translation>%1 コマ目の ○ を外しました。</translation>
+    </message>
+    <message>
+        <source>○ taken away at frame %1. No ○ left: inbetweens go between every two drawings again.</source>
+        <translation>%1 コマ目の ○ を外しました。○ がなくなったので、中割りはまた隣り合うすべての絵の間に入ります。</translation>
+    </message>
+    <message>
+        <source>The timing is kept in the project from now on; %1 is left as it was.</source>
+        <translation>これからタイミングはプロジェクトに保存されます。%1 は元のままです。</translation>
     </message>
 </context>
 <context>

@@ -225,6 +225,39 @@ Result<Plan> planByInsertion(const Timesheet &sheet, int factor)
     return plan;
 }
 
+// What a ○ at frame t of the column asks for; nothing where it would make
+// nothing, with the reason in *why (a sheet row for the person, 1-based).
+std::optional<MarkTarget> markTarget(const Column &column, int t, std::string *why)
+{
+    auto fail = [&](const QString &reason) -> std::optional<MarkTarget> {
+        if (why)
+            *why = toStd(reason);
+        return std::nullopt;
+    };
+    const int n = int(column.cells.size());
+    const QString where = TimesheetText::tr("Frame %1 of column %2").arg(sheetRowNumber(t)).arg(QString::fromStdString(column.name));
+    if (t < 0 || t >= n)
+        return fail(TimesheetText::tr("%1: outside the sheet").arg(where));
+    const Cell &cell = column.cells[size_t(t)];
+    if (cell.isEmpty())
+        return fail(TimesheetText::tr("%1: an empty cel, there is no drawing to inbetween from").arg(where));
+    if (cell.isGenerated())
+        return fail(TimesheetText::tr("%1: already a generated inbetween").arg(where));
+    const int a = column.exposureStart(t);
+    const int b = column.exposureEnd(t);
+    if (a == t)
+        return fail(TimesheetText::tr("%1: drawing %2 starts here; mark a frame it is held on, where the inbetween is to be shown")
+                        .arg(where, QString::fromStdString(cell.drawing)));
+    if (b >= n || column.cells[size_t(b)].isEmpty() || column.cells[size_t(b)].isGenerated())
+        return fail(TimesheetText::tr("%1: no other drawing follows drawing %2, so there is nothing to inbetween toward")
+                        .arg(where, QString::fromStdString(cell.drawing)));
+    MarkTarget target;
+    target.from = cell.drawing;
+    target.to = column.cells[size_t(b)].drawing;
+    target.fraction = std::clamp(std::round(4.0 * (t - a) / (b - a)) / 4.0, 0.25, 0.75);
+    return target;
+}
+
 Plan planByTicks(const Timesheet &sheet)
 {
     Plan plan;
@@ -236,21 +269,16 @@ Plan planByTicks(const Timesheet &sheet)
         const int n = int(column.cells.size());
         for (int t = 0; t < n; ++t) {
             const Cell &cell = column.cells[size_t(t)];
-            if (cell.mark != CellMark::Tick1 || cell.isEmpty() || cell.isGenerated())
+            if (cell.mark != CellMark::Tick1)
                 continue;
-            const int a = column.exposureStart(t);
+            const std::optional<MarkTarget> target = markTarget(column, t, nullptr);
+            if (!target)
+                continue;
             const int b = column.exposureEnd(t);
-            if (a == t || b >= n)
-                continue; // a ○ on the drawing itself, or nothing to go to
-            const Cell &next = column.cells[size_t(b)];
-            if (next.isEmpty() || next.isGenerated())
-                continue;
-            double fraction = std::round(4.0 * (t - a) / (b - a)) / 4.0;
-            fraction = std::clamp(fraction, 0.25, 0.75);
             int end = t + 1;
             while (end < b && column.cells[size_t(end)].mark != CellMark::Tick1)
                 ++end;
-            const Cell generated = generatedCell(namer, cell.drawing, next.drawing, fraction);
+            const Cell generated = generatedCell(namer, target->from, target->to, target->fraction);
             for (int u = t; u < end; ++u) {
                 const Cell &original = column.cells[size_t(u)];
                 Cell placed = generated;
@@ -510,6 +538,33 @@ std::string generatedDrawingName(const std::string &from, double fraction, int g
     if (group >= 0 && group < kGroups)
         return from + char('a' + group * 3 + quarter - 1);
     return from + "-" + to + char('a' + quarter - 1);
+}
+
+Result<MarkTarget> inbetweenMarkTarget(const Timesheet &sheet, int column, int frame)
+{
+    if (column < 0 || column >= int(sheet.columns.size()))
+        return Status::usage(toStd(TimesheetText::tr("The sheet has no column %1").arg(column + 1)));
+    std::string why;
+    std::optional<MarkTarget> target = markTarget(sheet.columns[size_t(column)], frame, &why);
+    if (!target)
+        return Status::usage(why);
+    return *target;
+}
+
+Status toggleInbetweenMark(Timesheet &sheet, int column, int frame)
+{
+    if (column >= 0 && column < int(sheet.columns.size()) && frame >= 0 && frame < sheet.duration) {
+        Cell &cell = sheet.columns[size_t(column)].cells[size_t(frame)];
+        if (cell.mark == CellMark::Tick1) {
+            cell.mark = CellMark::None;
+            return Status::success();
+        }
+    }
+    const Result<MarkTarget> target = inbetweenMarkTarget(sheet, column, frame);
+    if (!target.ok())
+        return target.status();
+    sheet.columns[size_t(column)].cells[size_t(frame)].mark = CellMark::Tick1;
+    return Status::success();
 }
 
 Result<Timesheet> resultTimesheet(const Timesheet &sheet, int factor)

@@ -168,6 +168,24 @@ std::string generatedDrawingName(const std::string &from, double fraction, int g
 // Fails when the factor is not 2 or 4, or the result would exceed the limits.
 Result<Timesheet> resultTimesheet(const Timesheet &sheet, int factor);
 
+// What a ○ (inbetween here) at a frame asks resultTimesheet() for.
+struct MarkTarget {
+    std::string from;     // the drawing held at the frame
+    std::string to;       // the next different drawing in the column
+    double fraction = 0;  // 0.25, 0.5 or 0.75 of the way from → to
+};
+
+// What a ○ at `frame` of column `column` would generate. Fails, with the
+// reason in words (naming the sheet row), where it would generate nothing:
+// an empty cel, a generated inbetween, a drawing's own first frame (the
+// inbetween would replace the drawing), or a drawing no other drawing
+// follows.
+Result<MarkTarget> inbetweenMarkTarget(const Timesheet &sheet, int column, int frame);
+
+// Writes a ○ at the frame, or takes away the ○ that is there. Writing fails
+// where inbetweenMarkTarget() does, and replaces a ● there.
+Status toggleInbetweenMark(Timesheet &sheet, int column, int frame);
+
 // One pair of drawings the generator must run on.
 struct InbetweenPair {
     int column = 0;

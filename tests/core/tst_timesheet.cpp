@@ -414,6 +414,67 @@ private Q_SLOTS:
         QVERIFY(sheet.validate().ok());
         QVERIFY(!sheet.hasTicks());
     }
+
+    // Marking ○ on a sheet by hand: where it is accepted, what it asks for,
+    // and that a second toggle takes it away again.
+    void markingInbetweens_data()
+    {
+        QTest::addColumn<QString>("sheet");
+        QTest::addColumn<int>("frame");
+        QTest::addColumn<QString>("marked"); // "" where refused
+        QTest::addColumn<double>("fraction");
+        QTest::addColumn<QString>("words");  // part of the refusal
+        // On threes: 1 at 0, 2 at 3; frame 1 is 1/3 → 1/4, frame 2 is 2/3 → 3/4.
+        QTest::newRow("a third of the way") << QStringLiteral("1 1 1 2 2 2") << 1 << QStringLiteral("1 1/o 1 2 2 2") << 0.25 << QString();
+        QTest::newRow("two thirds") << QStringLiteral("1 1 1 2 2 2") << 2 << QStringLiteral("1 1 1/o 2 2 2") << 0.75 << QString();
+        QTest::newRow("on twos, halfway") << QStringLiteral("1 1 2 2") << 1 << QStringLiteral("1 1/o 2 2") << 0.5 << QString();
+        QTest::newRow("black tick replaced") << QStringLiteral("1 1/t2 2") << 1 << QStringLiteral("1 1/o 2") << 0.5 << QString();
+        QTest::newRow("first frame of a drawing") << QStringLiteral("1 1 2 2") << 2 << QString() << 0.0 << QStringLiteral("Frame 3 of column A: drawing 2 starts here");
+        QTest::newRow("held to the end") << QStringLiteral("1 1 2 2") << 3 << QString() << 0.0 << QStringLiteral("no other drawing follows drawing 2");
+        QTest::newRow("held up to an empty cel") << QStringLiteral("1 1 x 2") << 1 << QString() << 0.0 << QStringLiteral("no other drawing follows drawing 1");
+        QTest::newRow("empty cel") << QStringLiteral("1 x x 2") << 2 << QString() << 0.0 << QStringLiteral("an empty cel");
+        QTest::newRow("outside") << QStringLiteral("1 1 2") << 3 << QString() << 0.0 << QStringLiteral("outside the sheet");
+    }
+    void markingInbetweens()
+    {
+        QFETCH(QString, sheet);
+        QFETCH(int, frame);
+        QFETCH(QString, marked);
+        QFETCH(double, fraction);
+        QFETCH(QString, words);
+        Timesheet s = sheetOf({sheet});
+        const Result<MarkTarget> target = inbetweenMarkTarget(s, 0, frame);
+        const Status toggled = toggleInbetweenMark(s, 0, frame);
+        if (marked.isEmpty()) {
+            QVERIFY(!target.ok());
+            QVERIFY(!toggled.ok());
+            QVERIFY2(QString::fromStdString(toggled.message).contains(words), toggled.message.c_str());
+            QCOMPARE(textOf(s.columns[0]), sheet); // unchanged
+            return;
+        }
+        QVERIFY2(toggled.ok(), toggled.message.c_str());
+        QCOMPARE(textOf(s.columns[0]), marked);
+        QCOMPARE(target->fraction, fraction);
+        // resultTimesheet() puts that very inbetween there.
+        const auto result = resultTimesheet(s, 2);
+        QVERIFY(result.ok());
+        const Cell &placed = result->columns[0].cells[size_t(frame)];
+        QCOMPARE(placed.from, target->from);
+        QCOMPARE(placed.to, target->to);
+        QCOMPARE(placed.fraction, fraction);
+        // Toggled again: the ○ is gone, whatever was there before.
+        QVERIFY(toggleInbetweenMark(s, 0, frame).ok());
+        QCOMPARE(s.columns[0].cells[size_t(frame)].mark, CellMark::None);
+        QVERIFY(!s.hasTicks());
+    }
+
+    void markingNeedsAColumn()
+    {
+        Timesheet s = sheetOf({QStringLiteral("1 1 2")});
+        const Status status = toggleInbetweenMark(s, 1, 1);
+        QVERIFY(!status.ok());
+        QVERIFY2(QString::fromStdString(status.message).contains(QStringLiteral("no column 2")), status.message.c_str());
+    }
 };
 
 QTEST_GUILESS_MAIN(TestTimesheet)

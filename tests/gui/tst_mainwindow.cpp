@@ -12,6 +12,7 @@
 #include "TrainingPanel.h"
 #include "TrainingWorker.h"
 
+#include "project/Project.h"
 #include "timing/Xdts.h"
 #include "training/Trainer.h"
 
@@ -193,6 +194,82 @@ private Q_SLOTS:
         const cv::Moments ma = cv::moments(255 - first), mb = cv::moments(255 - second);
         const double halfway = 0.5 * (ma.m10 / ma.m00 + mb.m10 / mb.m00);
         QVERIFY2(std::abs(centre - halfway) < 1.5, qPrintable(QStringLiteral("%1 vs %2").arg(centre).arg(halfway)));
+    }
+
+    // The animator marks ○ on the sheet: refused on a drawing's own frame,
+    // a quarter of the way on the first held frame on threes, three quarters
+    // on the last (picked with a right-click), and generation puts exactly
+    // those inbetweens there.
+    void marksInbetweensOnTheSheet()
+    {
+        const QString cut = m_dir.filePath(QStringLiteral("marked"));
+        test::writeCut(cut.toStdString(), test::movingDisc(cv::Size(64, 64), 3, 8.0, 6));
+        MainWindow w(testOptions());
+        QVERIFY(showActive(w));
+        QVERIFY(openAndWait(w, cut));
+        w.action(QStringLiteral("rhythm3"))->trigger();
+        QCOMPARE(w.frameCount(), 9);
+        QAction *mark = w.action(QStringLiteral("markInbetween"));
+        QVERIFY(mark->isEnabled());
+
+        w.setCurrentFrame(0);
+        mark->trigger();
+        QVERIFY2(w.statusMessage().contains(QStringLiteral("drawing 1 starts here")), qPrintable(w.statusMessage()));
+        QVERIFY(!w.session().sheet().hasTicks());
+
+        w.setCurrentFrame(1);
+        mark->trigger();
+        QCOMPARE(w.session().sheet().columns[0].cells[1].mark, CellMark::Tick1);
+        QVERIFY2(w.statusMessage().contains(QStringLiteral("¼ of the way from 1 to 2")), qPrintable(w.statusMessage()));
+        QCOMPARE(w.timesheetView()->sheet().columns[0].cells[1].mark, CellMark::Tick1);
+
+        QTest::mouseClick(w.timesheetView()->viewport(), Qt::RightButton, {}, w.timesheetView()->cellRect(0, 5).center());
+        QCOMPARE(w.currentFrame(), 5);
+        mark->trigger();
+        QVERIFY2(w.statusMessage().contains(QStringLiteral("¾ of the way from 2 to 3")), qPrintable(w.statusMessage()));
+        QVERIFY2(w.statusMessage().contains(QStringLiteral("2 mark")), qPrintable(w.statusMessage()));
+        // Toggled twice: gone, and back.
+        mark->trigger();
+        QCOMPARE(w.session().sheet().columns[0].cells[5].mark, CellMark::None);
+        mark->trigger();
+        QCOMPARE(w.session().sheet().columns[0].cells[5].mark, CellMark::Tick1);
+
+        QSignalSpy generated(&w, &MainWindow::generationFinished);
+        w.action(QStringLiteral("generate2"))->trigger();
+        QVERIFY(generated.wait(120000));
+        const auto gen = generated.takeFirst().first().value<GenerationOutcome>();
+        QVERIFY2(gen.kind == GenerationOutcome::Kind::Finished, qPrintable(gen.message));
+        QVERIFY(w.session().resultSheet());
+        const Timesheet &result = *w.session().resultSheet();
+        QCOMPARE(result.duration, 9); // marks insert no frames
+        const Cell &quarter = result.columns[0].cells[1];
+        QVERIFY(quarter.isGenerated());
+        QCOMPARE(quarter.from, std::string("1"));
+        QCOMPARE(quarter.to, std::string("2"));
+        QCOMPARE(quarter.fraction, 0.25);
+        QCOMPARE(result.columns[0].cells[5].fraction, 0.75);
+        // A ○'s inbetween is shown up to the next drawing (or ○); unmarked
+        // frames keep their drawing.
+        QVERIFY(result.columns[0].cells[2].isGenerated());
+        QVERIFY(!result.columns[0].cells[4].isGenerated());
+        // The 1/4 inbetween was made, with the disc a quarter of the way.
+        const QString key = w.session().keyForCell(quarter);
+        QVERIFY(w.session().isAvailable(key));
+        const cv::Mat q = cv::imread(w.session().fileForKey(key).toStdString(), cv::IMREAD_GRAYSCALE);
+        QVERIFY(!q.empty());
+        const cv::Mat first = cv::imread(cut.toStdString() + "/0001.png", cv::IMREAD_GRAYSCALE);
+        const cv::Mat second = cv::imread(cut.toStdString() + "/0002.png", cv::IMREAD_GRAYSCALE);
+        const cv::Moments mq = cv::moments(255 - q), ma = cv::moments(255 - first), mb = cv::moments(255 - second);
+        const double centre = mq.m10 / mq.m00, expected = 0.75 * ma.m10 / ma.m00 + 0.25 * mb.m10 / mb.m00;
+        QVERIFY2(std::abs(centre - expected) < 1.0, qPrintable(QStringLiteral("%1 vs %2").arg(centre).arg(expected)));
+        // The marks are kept in the project.
+        QVERIFY(w.saveProjectNow());
+        const auto saved = loadProject(w.session().projectFile.toStdString());
+        QVERIFY2(saved.ok(), saved.status().message.c_str());
+        QVERIFY(saved->timesheet);
+        QCOMPARE(saved->timesheet->columns[0].cells[1].mark, CellMark::Tick1);
+        QCOMPARE(saved->timesheet->columns[0].cells[5].mark, CellMark::Tick1);
+        QCOMPARE(saved->timesheet->columns[0].cells[2].mark, CellMark::None);
     }
 
     void trainsGeneratesExportsAndReopens()
