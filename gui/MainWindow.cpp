@@ -699,7 +699,7 @@ void MainWindow::applyLoaded(LoadedCut loaded)
     const cv::Size size = m_session.cut()->size();
     m_rhythmGroup->setEnabled(true);
     for (int r = 1; r <= 3; ++r)
-        action(QStringLiteral("rhythm%1").arg(r))->setChecked(m_session.xdtsPath().isEmpty() && r == m_session.rhythm());
+        action(QStringLiteral("rhythm%1").arg(r))->setChecked(m_session.xdtsPath().isEmpty() && !m_session.sheet().hasTicks() && r == m_session.rhythm());
 
     m_trainingPanel->clearPlot();
     m_trainingPanel->showStatus(QString());
@@ -765,7 +765,7 @@ void MainWindow::applyView(const QJsonObject &view)
     if (rhythm >= 1 && rhythm <= 3)
         m_session.noteRhythm(rhythm);
     for (int r = 1; r <= 3; ++r)
-        action(QStringLiteral("rhythm%1").arg(r))->setChecked(m_session.xdtsPath().isEmpty() && r == m_session.rhythm());
+        action(QStringLiteral("rhythm%1").arg(r))->setChecked(m_session.xdtsPath().isEmpty() && !m_session.sheet().hasTicks() && r == m_session.rhythm());
     const QString device = view.value(QStringLiteral("device")).toString();
     if (!device.isEmpty())
         m_trainingPanel->setDevice(device);
