@@ -67,7 +67,8 @@ public:
     QString resultError() const { return m_resultError; }
     // The sheet shown: the result when showGenerated and there is one.
     const Timesheet &displaySheet(bool showGenerated) const;
-    // Inbetweens the result needs beyond the ×factor sequence.
+    // Inbetweens the result needs beyond the ×factor sequence; for a sheet
+    // with ○ marks, which is generated without that sequence, all of them.
     std::vector<ExtraInbetween> extraInbetweens() const;
     // Number of frames of the ×factor sequence (planFrames).
     int planSize() const;

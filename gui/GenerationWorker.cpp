@@ -82,7 +82,12 @@ bool GenerationWorker::start(const GenerationJob &job)
                 Q_EMIT progress(p.framesDone, p.framesTotal);
             };
             callbacks.onFrame = [this](int index, const cv::Mat &image) { Q_EMIT frameReady(index, toQImage(image)); };
-            Status s = generateSequence(*job.cut, interpolator, request, cancel.get(), callbacks);
+            Status s = job.wholeSequence ? generateSequence(*job.cut, interpolator, request, cancel.get(), callbacks) : Status::success();
+            int extrasTotal = 0;
+            for (const GenerationExtra &extra : job.extras)
+                extrasTotal += int(extra.quarters.size());
+            if (!job.wholeSequence)
+                Q_EMIT progress(0, extrasTotal);
             for (const GenerationExtra &extra : job.extras) {
                 if (!s.ok())
                     break;
@@ -99,8 +104,12 @@ bool GenerationWorker::start(const GenerationJob &job)
                     std::error_code ec;
                     std::filesystem::create_directories(file.parent_path(), ec);
                     s = saveDrawing(file, image);
-                    if (s.ok())
+                    if (s.ok()) {
+                        ++outcome.inbetweensDone;
                         Q_EMIT extraReady(extra.keys[i], toQImage(image));
+                        if (!job.wholeSequence)
+                            Q_EMIT progress(outcome.inbetweensDone, extrasTotal);
+                    }
                 }
             }
             outcome.kind = s.ok() ? GenerationOutcome::Kind::Finished

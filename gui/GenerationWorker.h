@@ -39,6 +39,9 @@ struct GenerationJob {
     int factor = 4;
     QString outputFolder;
     int tileSize = 1024;
+    // Whether to write the whole ×factor sequence first. A sheet with ○
+    // marks needs only the inbetweens its marks ask for (all in extras).
+    bool wholeSequence = true;
     std::vector<GenerationExtra> extras;
 };
 
@@ -48,7 +51,8 @@ struct GenerationOutcome {
     QString message;
     int factor = 0;
     QString outputFolder;
-    int framesDone = 0;
+    int framesDone = 0;       // frames of the ×factor sequence written
+    int inbetweensDone = 0;   // inbetweens made for the timing beyond it (extras)
     QString method;   // how the frames were made, when not by the cut's model ("from motion alone…")
 };
 

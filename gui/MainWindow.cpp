@@ -1310,7 +1310,8 @@ void MainWindow::updateActions()
     action(QStringLiteral("cancelExport"))->setEnabled(m_export->running());
     for (int f : {2, 4}) {
         QAction *a = action(QStringLiteral("useResult%1").arg(f));
-        a->setEnabled(open && !busy && QDir(resultFolder(f)).exists(QStringLiteral("0001.png")));
+        const QDir result(resultFolder(f));
+        a->setEnabled(open && !busy && (!result.entryList({QStringLiteral("*.png")}, QDir::Files).isEmpty() || result.exists(QStringLiteral("extra"))));
         a->setChecked(open && m_session.factor() == f);
     }
     action(QStringLiteral("startOver"))->setEnabled(open && hasModel() && !m_training->running() && !busy);
@@ -1460,6 +1461,10 @@ void MainWindow::generate(int factor)
     job.device = m_trainingPanel->device();
     job.factor = factor;
     job.outputFolder = folder;
+    // ○ marks say exactly which inbetweens the cut needs: make only those.
+    job.wholeSequence = !s.sheet().hasTicks();
+    if (!job.wholeSequence) // the folder no longer holds one complete sequence
+        QFile::remove(QDir(folder).filePath(QStringLiteral("frames.json")));
     for (const ExtraInbetween &e : s.extraInbetweens()) {
         GenerationExtra x;
         x.from = e.from;
@@ -1541,7 +1546,11 @@ void MainWindow::onGenerationFinished(const GenerationOutcome &outcome)
     m_jobProgress->setVisible(false);
     switch (outcome.kind) {
     case GenerationOutcome::Kind::Finished:
-        if (outcome.method.isEmpty())
+        if (outcome.framesDone == 0 && outcome.inbetweensDone > 0)
+            setStatus(tr("Generated the %n inbetween(s) the ○ marks ask for %1, in %2", "", outcome.inbetweensDone)
+                          .arg(outcome.method.isEmpty() ? tr("with the cut's model") : outcome.method,
+                               QDir::toNativeSeparators(outcome.outputFolder)));
+        else if (outcome.method.isEmpty())
             setStatus(tr("Generated ×%1: %n frame(s) in %2", "", outcome.framesDone).arg(outcome.factor).arg(QDir::toNativeSeparators(outcome.outputFolder)));
         else
             setStatus(tr("Generated ×%1 %3: %n frame(s) in %2", "", outcome.framesDone)

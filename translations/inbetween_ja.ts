@@ -2509,6 +2509,16 @@ Run &apos;inbetween COMMAND --help&apos; for the options of a command.</source>
         <source>The timing is kept in the project from now on; %1 is left as it was.</source>
         <translation>これからタイミングはプロジェクトに保存されます。%1 は元のままです。</translation>
     </message>
+    <message numerus="yes">
+        <source>Generated the %n inbetween(s) the ○ marks ask for %1, in %2</source>
+        <translation>
+            <numerusform>○ の印が求める中割り %n 枚を生成しました（%1）。保存先: %2</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>with the cut&apos;s model</source>
+        <translation>このカットのモデルで</translation>
+    </message>
 </context>
 <context>
     <name>ib::OnionSkinPanel</name>

@@ -262,6 +262,14 @@ private Q_SLOTS:
         const cv::Moments mq = cv::moments(255 - q), ma = cv::moments(255 - first), mb = cv::moments(255 - second);
         const double centre = mq.m10 / mq.m00, expected = 0.75 * ma.m10 / ma.m00 + 0.25 * mb.m10 / mb.m00;
         QVERIFY2(std::abs(centre - expected) < 1.0, qPrintable(QStringLiteral("%1 vs %2").arg(centre).arg(expected)));
+        // Only what the marks ask for was made: two inbetweens, and not the
+        // ×2 sequence (whose first inbetween, 1/2 of the way from 1 to 2,
+        // would be 0002.png).
+        QCOMPARE(gen.framesDone, 0);
+        QCOMPARE(gen.inbetweensDone, 2);
+        QVERIFY2(w.statusMessage().contains(QStringLiteral("Generated the 2 inbetween")), qPrintable(w.statusMessage()));
+        QVERIFY(!QFileInfo::exists(QDir(gen.outputFolder).filePath(QStringLiteral("0002.png"))));
+        QVERIFY(!QFileInfo::exists(QDir(gen.outputFolder).filePath(QStringLiteral("frames.json"))));
         // The marks are kept in the project.
         QVERIFY(w.saveProjectNow());
         const auto saved = loadProject(w.session().projectFile.toStdString());
