@@ -809,7 +809,13 @@ void MainWindow::importTimesheet(const QString &path)
             QMessageBox::warning(this, tr("Cannot read the timesheet"), m_lastStatus);
         return;
     }
-    m_session.setSheet(std::move(*sheet), path);
+    replaceTiming(std::move(*sheet), path);
+    setStatus(tr("Timing from %1").arg(QFileInfo(path).fileName()));
+}
+
+void MainWindow::replaceTiming(Timesheet sheet, const QString &xdtsPath)
+{
+    m_session.setSheet(std::move(sheet), xdtsPath);
     m_session.setGeneration(m_session.factor(), m_session.generatedFolder());
     for (QAction *a : m_rhythmGroup->actions())
         a->setChecked(false);
@@ -817,7 +823,6 @@ void MainWindow::importTimesheet(const QString &path)
     showFrame();
     markDirty();
     m_projectExists = true;
-    setStatus(tr("Timing from %1").arg(QFileInfo(path).fileName()));
 }
 
 void MainWindow::setRhythm(int framesPerDrawing)
@@ -879,14 +884,7 @@ void MainWindow::markInbetweenHere()
     if (!m_session.xdtsPath().isEmpty())
         message += QLatin1Char(' ') + tr("The timing is kept in the project from now on; %1 is left as it was.")
                                           .arg(QFileInfo(m_session.xdtsPath()).fileName());
-    m_session.setSheet(std::move(sheet));
-    m_session.setGeneration(m_session.factor(), m_session.generatedFolder());
-    for (QAction *a : m_rhythmGroup->actions())
-        a->setChecked(false);
-    refreshSheet();
-    showFrame();
-    markDirty();
-    m_projectExists = true;
+    replaceTiming(std::move(sheet), {});
     setStatus(message);
 }
 

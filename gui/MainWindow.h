@@ -145,6 +145,9 @@ private:
     void markDirty();
     void autosave();
     void importTimesheet(const QString &path);
+    // The cut's timing from now on (an XDTS file's, or embedded when
+    // xdtsPath is empty), with the result and the sheet shown rebuilt.
+    void replaceTiming(Timesheet sheet, const QString &xdtsPath);
     void onTrainingProgress(const TrainingUpdate &update);
     void onTrainingFinished(const TrainingOutcome &outcome);
     void onGeneratedFrame(const QString &key, const QImage &image);

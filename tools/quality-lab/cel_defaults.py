@@ -4,31 +4,8 @@
 # sequences made by make-synthetic-sequence (cel_* inside), those instead.
 # Usage: cel_defaults.py FACTOR [SYNTHETIC_DIR]
 import sys
-from colour import *
-from inverse_warp import fill
-
-def invert(a, F, k):
-    H, W = F.shape[:2]
-    y, x = np.mgrid[0:H, 0:W]
-    tx = np.rint(x + k * F[..., 0]).astype(int).ravel(); ty = np.rint(y + k * F[..., 1]).astype(int).ravel()
-    ok = (tx >= 0) & (tx < W) & (ty >= 0) & (ty < H)
-    order = np.argsort((1 - gray(a)).ravel()[ok], kind='stable')  # the darkest lands last and wins
-    src = np.nonzero(ok)[0][order]
-    G = np.zeros((H * W, 2), np.float32); have = np.zeros(H * W, np.float32); dst = ty[src] * W + tx[src]
-    G[dst, 0] = x.ravel()[src]; G[dst, 1] = y.ravel()[src]; have[dst] = 1
-    return G.reshape(H, W, 2), have.reshape(H, W)
-
-def move(a, F, k, tol=2.0):
-    H, W = F.shape[:2]
-    S, have = invert(a, F, k); S, m = fill(S, have, [1, 2, 4])
-    sx = S[..., 0].astype(np.float32); sy = S[..., 1].astype(np.float32)
-    out = cv2.remap(a, sx, sy, cv2.INTER_NEAREST, borderMode=cv2.BORDER_REPLICATE)
-    fx = cv2.remap(F[..., 0], sx, sy, cv2.INTER_LINEAR); fy = cv2.remap(F[..., 1], sx, sy, cv2.INTER_LINEAR)
-    yy, xx = np.mgrid[0:H, 0:W]
-    reached = (np.hypot(sx + k * fx - xx, sy + k * fy - yy) <= tol) & (m > 0)
-    return out, reached
-
 import pickle
+from cels_forward import *
 def frames_at(a,b,blur,ts):
     sigma=max(1.5,blur*min(a.shape[:2])); F=flow(a,b,sigma); B=flow(b,a,sigma)
     out={}

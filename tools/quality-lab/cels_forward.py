@@ -40,40 +40,41 @@ def inbetweens(a, b, blur):
     backward = 0.5 * warp(a, F, 0.5) + 0.5 * warp(b, B, 0.5)
     return {'backward': backward, 'forward': forward}, xf
 
-SHARES = (1, 0.75, 0.5, 0.25)
-WAYS = {'backward': ('backward',), 'forward': ('forward',), 'either': ('forward', 'backward')}
-res = {w: [] for w in WAYS}
-for seq in COLOR:
-    fr = load(seq); cut = fr[0::2]
-    err = {}
-    for i in range(len(cut) - 2):
-        a, t, b = cut[i], cut[i + 1], cut[i + 2]
-        if np.array_equal(a, b):
-            continue
-        for blur in (0.005, 0.01):
-            ways, xf = inbetweens(a, b, blur)
-            for way, m in ways.items():
-                for s in SHARES:
-                    err[(way, blur, s)] = err.get((way, blur, s), 0) + ((s * m + (1 - s) * xf - t) ** 2).sum()
-        err[('hold', 0, 1)] = err.get(('hold', 0, 1), 0) + ((0.5 * a + 0.5 * b - t) ** 2).sum()
-    line = []
-    for name, ways in WAYS.items():
-        default = (ways[0], 0.005, 1)
-        pick = default
-        if err:
-            tried = {k: v for k, v in err.items() if k[0] in ways or k[0] == 'hold'}
-            best = min(tried, key=tried.get)
-            if tried[best] < 0.95 * tried[default]:
-                pick = best
-        ps = []
-        for k in range(0, len(fr) - 2, 2):
-            a, b, t = fr[k], fr[k + 2], fr[k + 1]
-            if np.array_equal(a, b) or pick[0] == 'hold':
-                ps.append(psnr(a if np.array_equal(a, b) else 0.5 * a + 0.5 * b, t)); continue
-            ways_, xf = inbetweens(a, b, pick[1])
-            ps.append(psnr(pick[2] * ways_[pick[0]] + (1 - pick[2]) * xf, t))
-        res[name].append(np.mean(ps) - BESTP[seq]); line.append(f'{name} {pick}: {res[name][-1]:+.2f}')
-    print(f'{seq:28s} ' + '  '.join(line), flush=True)
-for name, v in res.items():
-    rest = [x for s, x in zip(COLOR, v) if s != 'kgr_egypt_hero_run']
-    print(f'{name:9s} mean {np.mean(v):+.3f}  without kgr_egypt_hero_run {np.mean(rest):+.3f}')
+if __name__ == '__main__':
+    SHARES = (1, 0.75, 0.5, 0.25)
+    WAYS = {'backward': ('backward',), 'forward': ('forward',), 'either': ('forward', 'backward')}
+    res = {w: [] for w in WAYS}
+    for seq in COLOR:
+        fr = load(seq); cut = fr[0::2]
+        err = {}
+        for i in range(len(cut) - 2):
+            a, t, b = cut[i], cut[i + 1], cut[i + 2]
+            if np.array_equal(a, b):
+                continue
+            for blur in (0.005, 0.01):
+                ways, xf = inbetweens(a, b, blur)
+                for way, m in ways.items():
+                    for s in SHARES:
+                        err[(way, blur, s)] = err.get((way, blur, s), 0) + ((s * m + (1 - s) * xf - t) ** 2).sum()
+            err[('hold', 0, 1)] = err.get(('hold', 0, 1), 0) + ((0.5 * a + 0.5 * b - t) ** 2).sum()
+        line = []
+        for name, ways in WAYS.items():
+            default = (ways[0], 0.005, 1)
+            pick = default
+            if err:
+                tried = {k: v for k, v in err.items() if k[0] in ways or k[0] == 'hold'}
+                best = min(tried, key=tried.get)
+                if tried[best] < 0.95 * tried[default]:
+                    pick = best
+            ps = []
+            for k in range(0, len(fr) - 2, 2):
+                a, b, t = fr[k], fr[k + 2], fr[k + 1]
+                if np.array_equal(a, b) or pick[0] == 'hold':
+                    ps.append(psnr(a if np.array_equal(a, b) else 0.5 * a + 0.5 * b, t)); continue
+                ways_, xf = inbetweens(a, b, pick[1])
+                ps.append(psnr(pick[2] * ways_[pick[0]] + (1 - pick[2]) * xf, t))
+            res[name].append(np.mean(ps) - BESTP[seq]); line.append(f'{name} {pick}: {res[name][-1]:+.2f}')
+        print(f'{seq:28s} ' + '  '.join(line), flush=True)
+    for name, v in res.items():
+        rest = [x for s, x in zip(COLOR, v) if s != 'kgr_egypt_hero_run']
+        print(f'{name:9s} mean {np.mean(v):+.3f}  without kgr_egypt_hero_run {np.mean(rest):+.3f}')

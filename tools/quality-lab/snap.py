@@ -6,24 +6,7 @@
 # Usage: snap.py [maxdist_frac=0.02] [sigma=3] [mutual=2]
 from methods import *
 from inverse_warp import invert_flow, fill
-PICK={'kgr_bw_hero_bar':('blur',0.01),'kgr_bw_hero_run':('blur',0.01),'supertux_snowman_walk_ink':('df',0),
-      'synfig_eye_blink_ink':('blur',0.01),'synfig_eye_open_ink':('blur',0.02)}
-def mv_with_src(a,F,k=0.5,tol=2.0):
-    H,W=F.shape[:2]
-    S,have=invert_flow(a,F,k); S,m=fill(S,have,[1,2,4])
-    sx=S[...,0].astype(np.float32); sy=S[...,1].astype(np.float32)
-    out=cv2.remap(a,sx,sy,cv2.INTER_NEAREST,borderMode=cv2.BORDER_CONSTANT,borderValue=(1,1,1))
-    fx=cv2.remap(F[...,0],sx,sy,cv2.INTER_LINEAR); fy=cv2.remap(F[...,1],sx,sy,cv2.INTER_LINEAR)
-    yy,xx=np.mgrid[0:H,0:W]
-    err=np.hypot(sx+k*fx-xx,sy+k*fy-yy); bad=(err>tol)|(m==0); out[bad]=1
-    return out,sx,sy
-def fb_error(F,B):
-    H,W=F.shape[:2]; yy,xx=np.mgrid[0:H,0:W].astype(np.float32)
-    bx=cv2.remap(B[...,0],xx+F[...,0],yy+F[...,1],cv2.INTER_LINEAR,borderMode=cv2.BORDER_REPLICATE)
-    by=cv2.remap(B[...,1],xx+F[...,0],yy+F[...,1],cv2.INTER_LINEAR,borderMode=cv2.BORDER_REPLICATE)
-    return np.hypot(F[...,0]+bx,F[...,1]+by)
-def fl(a,b,kind,frac):
-    return flow(a,b,frac*min(a.shape[:2])) if kind=='blur' else flow_df(a,b)
+from choose_tiles import PICK, mv_with_src, fb_error, fl
 def nearest_ink(mask):
     # coordinates of the nearest True pixel of mask, for every pixel
     d, lab = cv2.distanceTransformWithLabels((~mask).astype(np.uint8), cv2.DIST_L2, 5, labelType=cv2.DIST_LABEL_PIXEL)
