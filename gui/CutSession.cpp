@@ -178,9 +178,7 @@ std::vector<ExtraInbetween> CutSession::extraInbetweens() const
     auto pairs = inbetweenPairs(m_sheet, m_factor);
     if (!pairs.ok())
         return extras;
-    // A marked sheet is generated from its marks alone (no ×factor run), so
-    // every inbetween it shows is an extra.
-    const bool marked = m_sheet.hasTicks();
+    const bool wholeSequence = generatesWholeSequence();
     std::set<std::tuple<int, int, int>> seen;
     for (const InbetweenPair &pair : *pairs) {
         const int from = indexForId(pair.from);
@@ -190,7 +188,7 @@ std::vector<ExtraInbetween> CutSession::extraInbetweens() const
         ExtraInbetween e{from, to, 2, {}};
         for (double f : pair.fractions) {
             const int q = std::clamp(int(std::lround(f * 4)), 1, 3);
-            if ((!marked && planIndexFor(m_factor, from, to, q) >= 0) || !seen.insert({from, to, q}).second)
+            if ((wholeSequence && planIndexFor(m_factor, from, to, q) >= 0) || !seen.insert({from, to, q}).second)
                 continue;
             e.quarters.push_back(q);
             if (q != 2)

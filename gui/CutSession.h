@@ -67,8 +67,11 @@ public:
     QString resultError() const { return m_resultError; }
     // The sheet shown: the result when showGenerated and there is one.
     const Timesheet &displaySheet(bool showGenerated) const;
-    // Inbetweens the result needs beyond the ×factor sequence; for a sheet
-    // with ○ marks, which is generated without that sequence, all of them.
+    // Whether generation writes the whole ×factor sequence: not for a sheet
+    // with ○ marks, which needs only the inbetweens its marks ask for.
+    bool generatesWholeSequence() const { return !m_sheet.hasTicks(); }
+    // Inbetweens the result needs beyond the ×factor sequence (all of them
+    // when the sequence is not generated).
     std::vector<ExtraInbetween> extraInbetweens() const;
     // Number of frames of the ×factor sequence (planFrames).
     int planSize() const;

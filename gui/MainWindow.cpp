@@ -26,6 +26,7 @@
 #include <QDockWidget>
 #include <QDragEnterEvent>
 #include <QDropEvent>
+#include <QDirIterator>
 #include <QFile>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -1308,8 +1309,11 @@ void MainWindow::updateActions()
     action(QStringLiteral("cancelExport"))->setEnabled(m_export->running());
     for (int f : {2, 4}) {
         QAction *a = action(QStringLiteral("useResult%1").arg(f));
-        const QDir result(resultFolder(f));
-        a->setEnabled(open && !busy && (!result.entryList({QStringLiteral("*.png")}, QDir::Files).isEmpty() || result.exists(QStringLiteral("extra"))));
+        // Any frame of that run (a marked sheet's run may not write 0001.png);
+        // the first match is enough.
+        const QString result = resultFolder(f);
+        a->setEnabled(open && !busy
+                      && (QDirIterator(result, {QStringLiteral("*.png")}, QDir::Files).hasNext() || QDir(result).exists(QStringLiteral("extra"))));
         a->setChecked(open && m_session.factor() == f);
     }
     action(QStringLiteral("startOver"))->setEnabled(open && hasModel() && !m_training->running() && !busy);
@@ -1459,8 +1463,7 @@ void MainWindow::generate(int factor)
     job.device = m_trainingPanel->device();
     job.factor = factor;
     job.outputFolder = folder;
-    // ○ marks say exactly which inbetweens the cut needs: make only those.
-    job.wholeSequence = !s.sheet().hasTicks();
+    job.wholeSequence = s.generatesWholeSequence();
     if (!job.wholeSequence) // the folder no longer holds one complete sequence
         QFile::remove(QDir(folder).filePath(QStringLiteral("frames.json")));
     for (const ExtraInbetween &e : s.extraInbetweens()) {

@@ -24,6 +24,30 @@ def fb_error(F,B):
     return np.hypot(F[...,0]+bx,F[...,1]+by)
 def fl(a,b,kind,frac):
     return flow(a,b,frac*min(a.shape[:2])) if kind=='blur' else flow_df(a,b)
+def choose_by_scores(A,C,ea,ec,T,margin,th=0.99):
+    # per tile of T px: the second drawing's moved lines where their mean
+    # score (over its ink) is lower than the first's by more than margin
+    ia=gray(A)<th; ic=gray(C)<th; out=A.copy(); H,W=ia.shape
+    for y in range(0,H,T):
+        for x in range(0,W,T):
+            sl=(slice(y,y+T),slice(x,x+T))
+            na,nc=ia[sl].sum(),ic[sl].sum()
+            if na==0 and nc==0: continue
+            sa=ea[sl][ia[sl]].mean() if na else 0; sc=ec[sl][ic[sl]].mean() if nc else 0
+            if nc and sc+margin<sa: out[sl]=C[sl]
+    return out
+def tile_oracle(A,C,t,T,th=0.99):
+    # The ceiling: the same tiles picked by their local chamfer terms
+    # against the real inbetween (uses the answer; not a method).
+    edt=lambda m: cv2.distanceTransform((~m).astype(np.uint8),cv2.DIST_L2,cv2.DIST_MASK_PRECISE)
+    ia=gray(A)<th; ic=gray(C)<th; gt=gray(t)<th
+    dt,dA,dC=edt(gt),edt(ia),edt(ic); best=A.copy(); H,W=ia.shape
+    for y in range(0,H,T):
+        for x in range(0,W,T):
+            sl=(slice(y,y+T),slice(x,x+T))
+            la=dt[sl][ia[sl]].sum()+dA[sl][gt[sl]].sum(); lc=dt[sl][ic[sl]].sum()+dC[sl][gt[sl]].sum()
+            if lc<la: best[sl]=C[sl]
+    return best
 if __name__ == '__main__':
     T=int(sys.argv[1]) if len(sys.argv)>1 else 32; margin=float(sys.argv[2]) if len(sys.argv)>2 else 1.0
     tot={'first':[],'fb_tile':[],'tile_oracle':[]}
@@ -34,28 +58,8 @@ if __name__ == '__main__':
             F=fl(a,b,kind,frac); B=fl(b,a,kind,frac)
             A,ax,ay=mv_with_src(a,F); C,cx,cy=mv_with_src(b,B)
             ea=cv2.remap(fb_error(F,B),ax,ay,cv2.INTER_NEAREST); ec=cv2.remap(fb_error(B,F),cx,cy,cv2.INTER_NEAREST)
-            ia=gray(A)<0.99; ic=gray(C)<0.99
-            out=A.copy(); H,W=ia.shape
-            for y in range(0,H,T):
-                for x in range(0,W,T):
-                    sl=(slice(y,y+T),slice(x,x+T))
-                    na,nc=ia[sl].sum(),ic[sl].sum()
-                    if na==0 and nc==0: continue
-                    sa=ea[sl][ia[sl]].mean() if na else 0; sc=ec[sl][ic[sl]].mean() if nc else 0
-                    if nc and sc+margin<sa: out[sl]=C[sl]
-            c['first'].append(cd(A,t)); c['fb_tile'].append(cd(out,t))
-            # The ceiling: the same tiles picked by their local chamfer terms
-            # against the real inbetween (uses the answer; not a method).
-            gt=gray(t)<0.99; dt=cv2.distanceTransform((~gt).astype(np.uint8),cv2.DIST_L2,cv2.DIST_MASK_PRECISE)
-            dA=cv2.distanceTransform((~ia).astype(np.uint8),cv2.DIST_L2,cv2.DIST_MASK_PRECISE)
-            dC=cv2.distanceTransform((~ic).astype(np.uint8),cv2.DIST_L2,cv2.DIST_MASK_PRECISE)
-            best=A.copy()
-            for y in range(0,H,T):
-                for x in range(0,W,T):
-                    sl=(slice(y,y+T),slice(x,x+T))
-                    la=dt[sl][ia[sl]].sum()+dA[sl][gt[sl]].sum(); lc=dt[sl][ic[sl]].sum()+dC[sl][gt[sl]].sum()
-                    if lc<la: best[sl]=C[sl]
-            c['tile_oracle'].append(cd(best,t))
+            out=choose_by_scores(A,C,ea,ec,T,margin)
+            c['first'].append(cd(A,t)); c['fb_tile'].append(cd(out,t)); c['tile_oracle'].append(cd(tile_oracle(A,C,t,T),t))
         for k in tot:
             r=(np.mean(c[k])+1)/(BEST[s]+1); tot[k].append(r)
         print(s,' '.join(f'{k}:{tot[k][-1]:.3f}' for k in tot),flush=True)

@@ -5,6 +5,7 @@
 # `margin` px. Also prints the hindsight ceiling of such a choice.
 # Usage: match_tiles.py [T=32] [margin=0.5]
 from snap import *
+from choose_tiles import choose_by_scores, tile_oracle
 def dt(mask): return cv2.distanceTransform((~mask).astype(np.uint8),cv2.DIST_L2,cv2.DIST_MASK_PRECISE)
 def src_err(a,b,F,th=0.99):
     # for each pixel p of a: distance from p+F(p) to b's nearest ink (0 where a is paper)
@@ -20,19 +21,8 @@ for s,(kind,frac) in PICK.items():
         F=fl(a,b,kind,frac); B=fl(b,a,kind,frac)
         A,ax,ay=mv_with_src(a,F); C,cx,cy=mv_with_src(b,B)
         ea=cv2.remap(src_err(a,b,F),ax,ay,cv2.INTER_NEAREST); ec=cv2.remap(src_err(b,a,B),cx,cy,cv2.INTER_NEAREST)
-        ia=gray(A)<0.99; ic=gray(C)<0.99
-        out=A.copy(); best=A.copy(); H,W=ia.shape
-        gt=gray(t)<0.99; dtt=dt(gt); dA=dt(ia); dC=dt(ic)
-        for y in range(0,H,T):
-            for x in range(0,W,T):
-                sl=(slice(y,y+T),slice(x,x+T))
-                na,nc=ia[sl].sum(),ic[sl].sum()
-                if na==0 and nc==0: continue
-                sa=ea[sl][ia[sl]].mean() if na else 0; sc=ec[sl][ic[sl]].mean() if nc else 0
-                if nc and sc+margin<sa: out[sl]=C[sl]
-                la=dtt[sl][ia[sl]].sum()+dA[sl][gt[sl]].sum(); lc=dtt[sl][ic[sl]].sum()+dC[sl][gt[sl]].sum()
-                if lc<la: best[sl]=C[sl]
-        c['first'].append(cd(A,t)); c['match'].append(cd(out,t)); c['oracle'].append(cd(best,t))
+        out=choose_by_scores(A,C,ea,ec,T,margin)
+        c['first'].append(cd(A,t)); c['match'].append(cd(out,t)); c['oracle'].append(cd(tile_oracle(A,C,t,T),t))
     for k in tot: tot[k].append((np.mean(c[k])+1)/(BEST[s]+1))
     print(f'{s:28s}',' '.join(f'{k}:{tot[k][-1]:.3f}' for k in tot),flush=True)
 for k,v in tot.items(): print(k,'mean5',f'{np.mean(v):.3f}')
