@@ -2,6 +2,7 @@
 #include "ImageConvert.h"
 
 #include "generation/Generation.h"
+#include "generation/SheetGeneration.h"
 #include "io/Cut.h"
 
 #include <QCryptographicHash>
@@ -14,28 +15,6 @@
 namespace ib {
 
 namespace {
-
-// The number at the end of a file name's stem ("A0012" → "12"), or "".
-std::string trailingNumber(const std::string &stem)
-{
-    size_t end = stem.size();
-    size_t begin = end;
-    while (begin > 0 && std::isdigit(static_cast<unsigned char>(stem[begin - 1])))
-        --begin;
-    if (begin == end)
-        return {};
-    std::string digits = stem.substr(begin);
-    const size_t nonZero = digits.find_first_not_of('0');
-    return nonZero == std::string::npos ? std::string("0") : digits.substr(nonZero);
-}
-
-std::string normalizedId(const std::string &id)
-{
-    if (id.empty() || id.find_first_not_of("0123456789") != std::string::npos)
-        return id;
-    const size_t nonZero = id.find_first_not_of('0');
-    return nonZero == std::string::npos ? std::string("0") : id.substr(nonZero);
-}
 
 bool parseGeneratedKey(const QString &key, int *from, int *to, int *quarter)
 {
@@ -53,20 +32,12 @@ bool parseGeneratedKey(const QString &key, int *from, int *to, int *quarter)
     return a && b && c && *quarter >= 1 && *quarter <= 3;
 }
 
-// The sequence file of a generated key when the ×factor run makes it.
-int planIndexFor(int factor, int from, int to, int quarter)
-{
-    if (factor <= 0 || to != from + 1 || (quarter * factor) % 4 != 0)
-        return -1;
-    return from * factor + quarter * factor / 4;
-}
-
 QString generatedFile(const QString &folder, int factor, const QString &key)
 {
     int from = 0, to = 0, q = 0;
     if (folder.isEmpty() || !parseGeneratedKey(key, &from, &to, &q))
         return {};
-    const int plan = planIndexFor(factor, from, to, q);
+    const int plan = sequenceFrameFor(factor, from, to, q);
     if (plan >= 0)
         return QDir(folder).filePath(QString::fromStdString(frameFileName(plan, ".png")));
     return QDir(folder).filePath(QStringLiteral("extra/%1_%2_%3.png").arg(from + 1).arg(to + 1).arg(q));
@@ -77,24 +48,8 @@ QString generatedFile(const QString &folder, int factor, const QString &key)
 CutSession::CutSession(std::shared_ptr<const Cut> cut, Timesheet sheet, QString xdtsPath)
     : m_cut(std::move(cut)), m_sheet(std::move(sheet)), m_xdtsPath(std::move(xdtsPath))
 {
-    const int n = m_cut ? m_cut->count() : 0;
-    // Drawing ids: the numbers at the end of the file names when every file
-    // has a distinct one (A0002.png → "2"), else the position in file order.
-    std::vector<std::string> numbers;
-    std::set<std::string> distinct;
-    for (int i = 0; i < n; ++i) {
-        numbers.push_back(trailingNumber(m_cut->files[size_t(i)].stem().string()));
-        distinct.insert(numbers.back());
-    }
-    const bool useNumbers = n > 0 && int(distinct.size()) == n && !distinct.count(std::string());
-    for (int i = 0; i < n; ++i) {
-        const std::string id = useNumbers ? numbers[size_t(i)] : drawingIdForIndex(i);
-        m_names.push_back(id);
-        m_ids[id] = i;
-    }
-    // File stems work as ids too ("A0002").
-    for (int i = 0; i < n; ++i)
-        m_ids.emplace(m_cut->files[size_t(i)].stem().string(), i);
+    if (m_cut)
+        m_ids = DrawingIds(m_cut->files);
 }
 
 QString CutSession::folder() const { return m_cut ? QString::fromStdString(m_cut->folder.string()) : QString(); }
@@ -137,7 +92,7 @@ void CutSession::setGeneration(int factor, const QString &folder)
         if (isGeneratedKey(key) && QFileInfo::exists(fileForKey(key)))
             m_available.insert(key);
     }
-    for (const ExtraInbetween &e : extraInbetweens())
+    for (const SheetInbetween &e : extraInbetweens())
         for (int q : e.quarters) {
             const QString key = generatedKey(e.from, e.to, q);
             if (QFileInfo::exists(fileForKey(key)))
@@ -170,34 +125,12 @@ int CutSession::planSize() const
     return int(planFrames(drawingCount(), m_factor).size());
 }
 
-std::vector<ExtraInbetween> CutSession::extraInbetweens() const
+std::vector<SheetInbetween> CutSession::extraInbetweens() const
 {
-    std::vector<ExtraInbetween> extras;
     if (m_factor == 0)
-        return extras;
-    auto pairs = inbetweenPairs(m_sheet, m_factor);
-    if (!pairs.ok())
-        return extras;
-    const bool wholeSequence = generatesWholeSequence();
-    std::set<std::tuple<int, int, int>> seen;
-    for (const InbetweenPair &pair : *pairs) {
-        const int from = indexForId(pair.from);
-        const int to = indexForId(pair.to);
-        if (from < 0 || to < 0)
-            continue;
-        ExtraInbetween e{from, to, 2, {}};
-        for (double f : pair.fractions) {
-            const int q = std::clamp(int(std::lround(f * 4)), 1, 3);
-            if ((wholeSequence && planIndexFor(m_factor, from, to, q) >= 0) || !seen.insert({from, to, q}).second)
-                continue;
-            e.quarters.push_back(q);
-            if (q != 2)
-                e.factor = 4;
-        }
-        if (!e.quarters.empty())
-            extras.push_back(e);
-    }
-    return extras;
+        return {};
+    auto needs = sheetInbetweens(m_sheet, m_factor, m_ids, generatesWholeSequence());
+    return needs.ok() ? std::move(needs->inbetweens) : std::vector<SheetInbetween>{};
 }
 
 QString CutSession::drawingKey(int index) { return QStringLiteral("d:%1").arg(index); }
@@ -207,18 +140,9 @@ QString CutSession::generatedKey(int from, int to, int quarter)
     return QStringLiteral("g:%1>%2@%3").arg(from).arg(to).arg(quarter);
 }
 
-int CutSession::indexForId(const std::string &id) const
-{
-    auto it = m_ids.find(normalizedId(id));
-    if (it == m_ids.end())
-        it = m_ids.find(id);
-    return it == m_ids.end() ? -1 : it->second;
-}
+int CutSession::indexForId(const std::string &id) const { return m_ids.indexFor(id); }
 
-std::string CutSession::idForIndex(int index) const
-{
-    return index >= 0 && index < int(m_names.size()) ? m_names[size_t(index)] : std::string();
-}
+std::string CutSession::idForIndex(int index) const { return m_ids.idFor(index); }
 
 QString CutSession::keyForCell(const Cell &cell) const
 {

@@ -11,6 +11,8 @@
 
 #include "FrameCache.h"
 
+#include "generation/SheetGeneration.h"
+#include "timing/DrawingIds.h"
 #include "timing/Timesheet.h"
 
 #include <QJsonObject>
@@ -25,16 +27,6 @@
 namespace ib {
 
 struct Cut;
-
-// One inbetween the timing asks for that a ×2/×4 sequence does not contain
-// (a pair that is not two consecutive drawings, or a quarter a ×2 run
-// lacks); the generation worker makes these after the sequence.
-struct ExtraInbetween {
-    int from = 0;
-    int to = 0;
-    int factor = 2;           // run inbetweensForPair with this factor
-    std::vector<int> quarters; // 1, 2, 3 = 1/4, 1/2, 3/4 wanted
-};
 
 class CutSession {
 public:
@@ -69,10 +61,11 @@ public:
     const Timesheet &displaySheet(bool showGenerated) const;
     // Whether generation writes the whole ×factor sequence: not for a sheet
     // with ○ marks, which needs only the inbetweens its marks ask for.
-    bool generatesWholeSequence() const { return !m_sheet.hasTicks(); }
+    bool generatesWholeSequence() const { return sheetGeneratesWholeSequence(m_sheet); }
     // Inbetweens the result needs beyond the ×factor sequence (all of them
-    // when the sequence is not generated).
-    std::vector<ExtraInbetween> extraInbetweens() const;
+    // when the sequence is not generated); the generation worker makes
+    // these after the sequence.
+    std::vector<SheetInbetween> extraInbetweens() const;
     // Number of frames of the ×factor sequence (planFrames).
     int planSize() const;
 
@@ -108,8 +101,7 @@ private:
     Timesheet m_sheet;
     QString m_xdtsPath;
     int m_rhythm = 1;
-    std::map<std::string, int> m_ids;
-    std::vector<std::string> m_names; // id of each drawing index
+    DrawingIds m_ids;
     int m_factor = 0;
     QString m_generatedFolder;
     std::optional<Timesheet> m_result;

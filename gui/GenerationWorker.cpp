@@ -7,6 +7,7 @@
 #include "io/ImageIo.h"
 #include "generation/MotionInterpolator.h"
 #include "generation/NetworkInterpolator.h"
+#include "generation/SheetGeneration.h"
 #include "net/CpuMemory.h"
 #include "net/Device.h"
 #include "training/Checkpoint.h"
@@ -84,34 +85,28 @@ bool GenerationWorker::start(const GenerationJob &job)
             callbacks.onFrame = [this](int index, const cv::Mat &image) { Q_EMIT frameReady(index, toQImage(image)); };
             Status s = job.wholeSequence ? generateSequence(*job.cut, interpolator, request, cancel.get(), callbacks) : Status::success();
             int extrasTotal = 0;
-            for (const GenerationExtra &extra : job.extras)
-                extrasTotal += int(extra.quarters.size());
+            std::vector<SheetInbetween> needs;
+            for (const GenerationExtra &extra : job.extras) {
+                extrasTotal += int(extra.need.quarters.size());
+                needs.push_back(extra.need);
+            }
             if (!job.wholeSequence)
                 Q_EMIT progress(0, extrasTotal);
-            for (const GenerationExtra &extra : job.extras) {
-                if (!s.ok())
-                    break;
-                if (cancel->cancelled()) {
-                    s = Status::cancelled(tr("Generation cancelled").toStdString());
-                    break;
-                }
-                const std::vector<cv::Mat> between = inbetweensForPair(interpolator, job.cut->drawings[size_t(extra.from)],
-                                                                       job.cut->drawings[size_t(extra.to)], extra.factor);
-                for (size_t i = 0; i < extra.quarters.size() && s.ok(); ++i) {
-                    const int q = extra.quarters[i];
-                    const cv::Mat &image = extra.factor == 2 ? between.front() : between[size_t(q - 1)];
-                    const std::filesystem::path file = extra.files[i].toStdString();
+            if (s.ok())
+                s = makeSheetInbetweens(*job.cut, interpolator, needs, cancel.get(), [&](size_t item, size_t k, const cv::Mat &image) {
+                    const GenerationExtra &extra = job.extras[item];
+                    const std::filesystem::path file = extra.files[k].toStdString();
                     std::error_code ec;
                     std::filesystem::create_directories(file.parent_path(), ec);
-                    s = saveDrawing(file, image);
-                    if (s.ok()) {
+                    Status saved = saveDrawing(file, image);
+                    if (saved.ok()) {
                         ++outcome.inbetweensDone;
-                        Q_EMIT extraReady(extra.keys[i], toQImage(image));
+                        Q_EMIT extraReady(extra.keys[k], toQImage(image));
                         if (!job.wholeSequence)
                             Q_EMIT progress(outcome.inbetweensDone, extrasTotal);
                     }
-                }
-            }
+                    return saved;
+                });
             outcome.kind = s.ok() ? GenerationOutcome::Kind::Finished
                            : s.code == StatusCode::Cancelled ? GenerationOutcome::Kind::Cancelled
                                                              : GenerationOutcome::Kind::Failed;

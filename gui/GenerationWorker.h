@@ -8,6 +8,8 @@
 // (a queued cancel would arrive after the work is done); the run ends after
 // the frame in progress. Destroying the worker cancels and joins.
 
+#include "generation/SheetGeneration.h"
+
 #include <QImage>
 #include <QMetaType>
 #include <QObject>
@@ -24,10 +26,7 @@ class CancelToken;
 
 // Inbetweens the timing needs beyond the ×factor sequence (see CutSession).
 struct GenerationExtra {
-    int from = 0;
-    int to = 0;
-    int factor = 2;
-    std::vector<int> quarters; // 1..3
+    SheetInbetween need;
     std::vector<QString> keys;  // cache key per quarter
     std::vector<QString> files; // where each is saved
 };

@@ -1466,12 +1466,9 @@ void MainWindow::generate(int factor)
     job.wholeSequence = s.generatesWholeSequence();
     if (!job.wholeSequence) // the folder no longer holds one complete sequence
         QFile::remove(QDir(folder).filePath(QStringLiteral("frames.json")));
-    for (const ExtraInbetween &e : s.extraInbetweens()) {
+    for (const SheetInbetween &e : s.extraInbetweens()) {
         GenerationExtra x;
-        x.from = e.from;
-        x.to = e.to;
-        x.factor = e.factor;
-        x.quarters = e.quarters;
+        x.need = e;
         for (int q : e.quarters) {
             const QString key = CutSession::generatedKey(e.from, e.to, q);
             x.keys.push_back(key);

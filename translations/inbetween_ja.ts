@@ -704,28 +704,6 @@ Run &apos;inbetween farm COMMAND --help&apos; for the options of a command.</sou
         <translation>--checkpoint-minutes には %1 分（1 秒）以上の数値を指定してください</translation>
     </message>
     <message>
-        <source>Usage: inbetween COMMAND [OPTIONS]
-
-Commands:
-  train CUT --model FILE [--preset P] [--minutes M | --iterations N] [--resume] [--device D]
-  generate CUT --model FILE --out DIR [--factor 2|4]
-  export RESULT --out DEST [--format png|tif|apng|mp4] [--frames A-B] [--xdts FILE]
-  evaluate SEQ [--minutes M] [--preset P]
-  farm submit|status ...   (train a whole episode through Slurm)
-
-Run &apos;inbetween COMMAND --help&apos; for the options of a command.</source>
-        <translation>使い方: inbetween COMMAND [OPTIONS]
-
-コマンド:
-  train CUT --model FILE [--preset P] [--minutes M | --iterations N] [--resume] [--device D]
-  generate CUT --model FILE --out DIR [--factor 2|4]
-  export RESULT --out DEST [--format png|tif|apng|mp4] [--frames A-B] [--xdts FILE]
-  evaluate SEQ [--minutes M] [--preset P]
-  farm submit|status ...   （Slurm で話数をまるごと学習）
-
-各コマンドのオプションは &apos;inbetween COMMAND --help&apos; で表示されます。</translation>
-    </message>
-    <message>
         <source>Folder written by &apos;inbetween generate&apos; (with frames.json).</source>
         <translation>「inbetween generate」で書き出したフォルダー（frames.json があるもの）。</translation>
     </message>
@@ -886,6 +864,62 @@ Run &apos;inbetween COMMAND --help&apos; for the options of a command.</source>
     <message>
         <source>No model: move the drawings along optical flow to each inbetween&apos;s place, as the aligned presets do before their network (seconds, no training).</source>
         <translation>モデルを使わず、aligned 系プリセットがネットワークの前に行うのと同じく、オプティカルフローに沿って絵を各中割りの位置へ移動します（学習なし、数秒）。</translation>
+    </message>
+    <message>
+        <source>%1: the inbetween %2 of column %3 cannot be a file name</source>
+        <translation>%1: 列 %3 の中割り %2 はファイル名にできません</translation>
+    </message>
+    <message>
+        <source>%1: columns %2 and %3 both name a different inbetween %4; generate them from sheets of one column each</source>
+        <translation>%1: 列 %2 と %3 が別々の中割りを同じ %4 という名前で呼んでいます。1 列ずつのタイムシートから生成してください</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>Note: %1 names drawing(s) %2 that %3 does not have; no inbetweens are made next to them</source>
+        <translation>注意: %1 には %3 にない絵 %2 があります。その前後の中割りは作りません</translation>
+    </message>
+    <message>
+        <source>--out %1 would replace the timesheet %2 with the result&apos;s; choose another folder</source>
+        <translation>--out %1 では読み込んだタイムシート %2 が結果のもので置き換わります。別のフォルダーを選んでください</translation>
+    </message>
+    <message>
+        <source>Cannot create %1: %2</source>
+        <translation>%1 を作成できません: %2</translation>
+    </message>
+    <message numerus="yes">
+        <source>Wrote %n inbetween(s) and the timesheet %1 to %2</source>
+        <translation>
+            <numerusform>%n 枚の中割りとタイムシート %1 を %2 に書き出しました</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Follow this XDTS timesheet: inbetweens only between the drawings it changes between (never across a hold), or exactly at its ○ marks. Writes each inbetween named as the result&apos;s timesheet names it (1b.png ...) and that timesheet, instead of the ×factor sequence.</source>
+        <translation>この XDTS タイムシートに従います: 列で絵が替わるところの間にだけ中割りを作り（止めをまたがない）、○ 印があればその印の分だけを作ります。×倍の連番の代わりに、結果のタイムシートが付ける名前（1b.png …）で各中割りを書き、そのタイムシートも書き出します。</translation>
+    </message>
+    <message>
+        <source>Usage: inbetween COMMAND [OPTIONS]
+
+Commands:
+  train CUT --model FILE [--preset P] [--minutes M | --iterations N] [--resume] [--device D]
+  generate CUT --model FILE --out DIR [--factor 2|4] [--timesheet FILE.xdts]
+  export RESULT --out DEST [--format png|tif|apng|mp4] [--frames A-B] [--xdts FILE]
+  evaluate SEQ [--minutes M] [--preset P]
+  farm submit|status ...   (train a whole episode through Slurm)
+
+Run &apos;inbetween COMMAND --help&apos; for the options of a command.</source>
+        <translation>使い方: inbetween COMMAND [OPTIONS]
+
+コマンド:
+  train CUT --model FILE [--preset P] [--minutes M | --iterations N] [--resume] [--device D]
+  generate CUT --model FILE --out DIR [--factor 2|4] [--timesheet FILE.xdts]
+  export RESULT --out DEST [--format png|tif|apng|mp4] [--frames A-B] [--xdts FILE]
+  evaluate SEQ [--minutes M] [--preset P]
+  farm submit|status ...   （Slurm で話数をまるごと学習）
+
+各コマンドのオプションは &apos;inbetween COMMAND --help&apos; で表示されます。</translation>
     </message>
 </context>
 <context>
@@ -1336,6 +1370,16 @@ Run &apos;inbetween COMMAND --help&apos; for the options of a command.</source>
     <message>
         <source>%1 lists %2, which is missing</source>
         <translation>%1 に書かれている %2 がありません</translation>
+    </message>
+    <message numerus="yes">
+        <source>Drawings %1 → %2 asked of a cut of %n drawing(s)</source>
+        <translation>
+            <numerusform>%n 枚のカットに絵 %1 → %2 が求められました</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Generation cancelled</source>
+        <translation>生成を取り消しました</translation>
     </message>
 </context>
 <context>
@@ -1934,10 +1978,6 @@ Run &apos;inbetween COMMAND --help&apos; for the options of a command.</source>
 </context>
 <context>
     <name>ib::GenerationWorker</name>
-    <message>
-        <source>Generation cancelled</source>
-        <translation>生成を取り消しました</translation>
-    </message>
     <message>
         <source>Generation failed: %1</source>
         <translation>生成に失敗しました: %1</translation>

@@ -5,17 +5,25 @@
 #include "generation/Generation.h"
 #include "generation/MotionInterpolator.h"
 #include "generation/NetworkInterpolator.h"
+#include "generation/SheetGeneration.h"
+#include "io/ImageIo.h"
 #include "net/Device.h"
+#include "timing/Xdts.h"
 #include "training/Checkpoint.h"
 #include "training/Trainer.h"
+#include "util/Text.h"
 
 #include <QCoreApplication>
 #include <QJsonDocument>
 #include <QJsonObject>
 
+#include <algorithm>
 #include <cmath>
+#include <map>
 #include <memory>
 #include <optional>
+#include <set>
+#include <tuple>
 
 namespace ib::cli {
 
@@ -23,6 +31,46 @@ namespace {
 struct TrainText {
     Q_DECLARE_TR_FUNCTIONS(Cli)
 };
+
+// A result sheet's drawing name that can be a file name in the output
+// folder: nothing that leaves it or hides the file.
+bool isPlainFileStem(const std::string &name)
+{
+    return !name.empty() && name.front() != '.' && name.find_first_of("/\\:*?\"<>|") == std::string::npos
+        && std::none_of(name.begin(), name.end(), [](char c) { return static_cast<unsigned char>(c) < 0x20; });
+}
+
+// Which files each needed inbetween goes to: the result sheet's name for it
+// (one per column that names it differently), in <out>/<name><extension>.
+using InbetweenKey = std::tuple<int, int, int>; // from, to, quarter
+Result<std::map<InbetweenKey, std::vector<std::string>>> inbetweenFileNames(const Timesheet &result, const DrawingIds &ids,
+                                                                            const QString &sheetFile)
+{
+    std::map<InbetweenKey, std::vector<std::string>> names;
+    std::map<std::string, std::pair<InbetweenKey, std::string>> owner; // name → inbetween, column
+    for (const Column &column : result.columns)
+        for (const Cell &cell : column.cells) {
+            if (!cell.isGenerated())
+                continue;
+            const int from = ids.indexFor(cell.from);
+            const int to = ids.indexFor(cell.to);
+            if (from < 0 || to < 0)
+                continue;
+            const InbetweenKey key{from, to, std::clamp(int(std::lround(cell.fraction * 4)), 1, 3)};
+            if (!isPlainFileStem(cell.drawing))
+                return Status::badInput(toStd(TrainText::tr("%1: the inbetween %2 of column %3 cannot be a file name")
+                                                  .arg(sheetFile, QString::fromStdString(cell.drawing), QString::fromStdString(column.name))));
+            auto [it, added] = owner.emplace(cell.drawing, std::make_pair(key, column.name));
+            if (added)
+                names[key].push_back(cell.drawing);
+            else if (it->second.first != key)
+                return Status::badInput(toStd(TrainText::tr("%1: columns %2 and %3 both name a different inbetween %4; "
+                                                            "generate them from sheets of one column each")
+                                                  .arg(sheetFile, QString::fromStdString(it->second.second),
+                                                       QString::fromStdString(column.name), QString::fromStdString(cell.drawing))));
+        }
+    return names;
+}
 } // namespace
 
 int runTrain(const QStringList &arguments)
@@ -175,6 +223,78 @@ int runTrain(const QStringList &arguments)
     return report(status);
 }
 
+namespace {
+
+// `generate --timesheet`: the inbetweens the sheet asks for, each saved under
+// the name the result sheet gives it, then that sheet (written last, so its
+// presence means the inbetweens it names are there).
+int generateForSheet(const Cut &cut, Interpolator &interpolator, const Timesheet &sheet, const QString &sheetFile, int factor,
+                     const QString &outFolder, const std::string &extension, ProgressStyle style)
+{
+    const DrawingIds ids(cut.files);
+    auto result = resultTimesheet(sheet, factor);
+    if (!result.ok())
+        return report(Status::badInput(toStd(TrainText::tr("%1: %2").arg(sheetFile, QString::fromStdString(result.status().message)))));
+    auto needs = sheetInbetweens(sheet, factor, ids, false);
+    if (!needs.ok())
+        return report(needs.status());
+    if (!needs->unknownDrawings.empty()) {
+        QStringList unknown;
+        for (const std::string &id : needs->unknownDrawings)
+            unknown << QString::fromStdString(id);
+        printError(TrainText::tr("Note: %1 names drawing(s) %2 that %3 does not have; no inbetweens are made next to them")
+                       .arg(sheetFile, unknown.join(QStringLiteral(", ")), displayPath(cut.folder)));
+    }
+    auto names = inbetweenFileNames(*result, ids, sheetFile);
+    if (!names.ok())
+        return report(names.status());
+    const std::filesystem::path out = outFolder.toStdString();
+    const std::filesystem::path resultSheetPath = out / std::filesystem::path(sheetFile.toStdString()).filename();
+    std::error_code ec;
+    if (std::filesystem::equivalent(resultSheetPath, sheetFile.toStdString(), ec))
+        return usageError(TrainText::tr("--out %1 would replace the timesheet %2 with the result's; choose another folder")
+                              .arg(outFolder, sheetFile));
+    std::filesystem::create_directories(out, ec);
+    if (ec)
+        return report(Status::failure(toStd(TrainText::tr("Cannot create %1: %2").arg(outFolder, QString::fromStdString(ec.message())))));
+
+    int total = 0;
+    for (const SheetInbetween &need : needs->inbetweens)
+        total += int(need.quarters.size());
+    TerminalProgress bar(style);
+    FrameProgress progress(bar, TrainText::tr("generate"));
+    progress.update(0, total);
+    int done = 0;
+    int files = 0;
+    CancelToken cancel;
+    Status status;
+    {
+        InterruptWatcher watcher([&] { cancel.cancel(); });
+        status = makeSheetInbetweens(cut, interpolator, needs->inbetweens, &cancel, [&](size_t item, size_t k, const cv::Mat &image) {
+            const SheetInbetween &need = needs->inbetweens[item];
+            const auto found = names->find({need.from, need.to, need.quarters[k]});
+            if (found != names->end())
+                for (const std::string &name : found->second) {
+                    Status saved = saveDrawing(out / (name + extension), image);
+                    if (!saved.ok())
+                        return saved;
+                    ++files;
+                }
+            progress.update(++done, total);
+            return Status::success();
+        });
+    }
+    bar.finish();
+    if (status.ok())
+        status = writeXdts(resultSheetPath, *result);
+    if (status.ok())
+        printError(TrainText::tr("Wrote %n inbetween(s) and the timesheet %1 to %2", "", files)
+                       .arg(QString::fromStdString(resultSheetPath.filename().string()), outFolder));
+    return report(status);
+}
+
+} // namespace
+
 int runGenerate(const QStringList &arguments)
 {
     QCommandLineParser parser;
@@ -193,7 +313,12 @@ int runGenerate(const QStringList &arguments)
                                                       "as the aligned presets do before their network (seconds, no training)."));
     const QCommandLineOption mode(QStringLiteral("mode"), TrainText::tr("With --motion-only: auto, scan (line drawings) or cel (painted); default auto."),
                                   QStringLiteral("MODE"), QStringLiteral("auto"));
-    parser.addOptions({model, motionOnly, mode, out, factor, format, device, precision, threads, tile, progress});
+    const QCommandLineOption timesheet(QStringLiteral("timesheet"),
+                                       TrainText::tr("Follow this XDTS timesheet: inbetweens only between the drawings it changes between "
+                                                     "(never across a hold), or exactly at its ○ marks. Writes each inbetween named as the "
+                                                     "result's timesheet names it (1b.png ...) and that timesheet, instead of the ×factor sequence."),
+                                       QStringLiteral("FILE"));
+    parser.addOptions({model, motionOnly, mode, out, factor, timesheet, format, device, precision, threads, tile, progress});
     if (auto code = parseOrExit(parser, arguments, TrainText::tr("Generate the inbetweens of a cut with a trained model, or from motion alone.")))
         return *code;
     if (parser.positionalArguments().size() != 1)
@@ -223,6 +348,14 @@ int runGenerate(const QStringList &arguments)
     auto dev = resolveDevice(parser.value(device).toStdString());
     if (!dev.ok())
         return report(dev.status());
+
+    std::optional<Timesheet> sheet;
+    if (parser.isSet(timesheet)) {
+        auto read = readXdts(parser.value(timesheet).toStdString());
+        if (!read.ok())
+            return report(read.status());
+        sheet = std::move(*read);
+    }
 
     std::optional<Checkpoint> checkpoint;
     if (parser.isSet(model)) {
@@ -256,6 +389,9 @@ int runGenerate(const QStringList &arguments)
                        .arg(QString::fromLatin1(modeName(motion->mode())), QString::fromStdString(describeMotion(motion->motion(), motion->mode()))));
         interpolator = std::move(motion);
     }
+    if (sheet)
+        return generateForSheet(*cut, *interpolator, *sheet, parser.value(timesheet), f, parser.value(out), "." + ext.toStdString(), *style);
+
     GenerationRequest request;
     request.factor = f;
     request.outputFolder = parser.value(out).toStdString();

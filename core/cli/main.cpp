@@ -23,7 +23,7 @@ void printUsage()
         "\n"
         "Commands:\n"
         "  train CUT --model FILE [--preset P] [--minutes M | --iterations N] [--resume] [--device D]\n"
-        "  generate CUT --model FILE --out DIR [--factor 2|4]\n"
+        "  generate CUT --model FILE --out DIR [--factor 2|4] [--timesheet FILE.xdts]\n"
         "  export RESULT --out DEST [--format png|tif|apng|mp4] [--frames A-B] [--xdts FILE]\n"
         "  evaluate SEQ [--minutes M] [--preset P]\n"
         "  farm submit|status ...   (train a whole episode through Slurm)\n"

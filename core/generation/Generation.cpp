@@ -59,6 +59,22 @@ std::vector<cv::Mat> inbetweensForPair(Interpolator &interpolator, const cv::Mat
     return interpolator.inbetweens(a, b, factor);
 }
 
+Result<std::vector<cv::Mat>> inbetweensOfDrawings(const Cut &cut, Interpolator &interpolator, int from, int to, int factor)
+{
+    if (from < 0 || to < 0 || from >= cut.count() || to >= cut.count())
+        return Status::badInput(toStd(GenerationText::tr("Drawings %1 → %2 asked of a cut of %n drawing(s)", "", cut.count())
+                                          .arg(from + 1).arg(to + 1)));
+    const QString a = displayPath(cut.files[size_t(from)].filename());
+    const QString b = displayPath(cut.files[size_t(to)].filename());
+    try {
+        return inbetweensForPair(interpolator, cut.drawings[size_t(from)], cut.drawings[size_t(to)], factor);
+    } catch (const std::bad_alloc &) {
+        return Status::failure(toStd(GenerationText::tr("Out of memory while generating between %1 and %2; use smaller tiles").arg(a, b)));
+    } catch (const std::exception &e) {
+        return Status::failure(toStd(GenerationText::tr("Generation failed between %1 and %2: %3").arg(a, b, QString::fromLocal8Bit(e.what()))));
+    }
+}
+
 Status generateSequence(const Cut &cut, Interpolator &interpolator, const GenerationRequest &request,
                         const CancelToken *cancel, const GenerationCallbacks &callbacks)
 {
@@ -110,19 +126,11 @@ Status generateSequence(const Cut &cut, Interpolator &interpolator, const Genera
             return s;
         if (i + 1 == cut.count())
             break;
-        std::vector<cv::Mat> between;
         const bool hold = isHold(cut.drawings[size_t(i)], cut.drawings[size_t(i + 1)]);
-        try {
-            between = inbetweensForPair(interpolator, cut.drawings[size_t(i)], cut.drawings[size_t(i + 1)], request.factor);
-        } catch (const std::bad_alloc &) {
-            return Status::failure(toStd(GenerationText::tr("Out of memory while generating between %1 and %2; use smaller tiles")
-                                             .arg(displayPath(cut.files[size_t(i)].filename()), displayPath(cut.files[size_t(i + 1)].filename()))));
-        } catch (const std::exception &e) {
-            return Status::failure(toStd(GenerationText::tr("Generation failed between %1 and %2: %3")
-                                             .arg(displayPath(cut.files[size_t(i)].filename()), displayPath(cut.files[size_t(i + 1)].filename()),
-                                                  QString::fromLocal8Bit(e.what()))));
-        }
-        for (const cv::Mat &m : between) {
+        auto between = inbetweensOfDrawings(cut, interpolator, i, i + 1, request.factor);
+        if (!between.ok())
+            return between.status();
+        for (const cv::Mat &m : *between) {
             Status st = emitFrame(m, plan[size_t(index)], hold);
             if (!st.ok())
                 return st;

@@ -38,6 +38,11 @@ bool isHold(const cv::Mat &a, const cv::Mat &b);
 // The inbetweens of one pair, in order (1 for factor 2, 3 for factor 4).
 std::vector<cv::Mat> inbetweensForPair(Interpolator &interpolator, const cv::Mat &a, const cv::Mat &b, int factor);
 
+// The same for drawings `from` and `to` of a cut (0-based), with failures
+// as messages naming both files: out of memory, an error in the network,
+// an index outside the cut.
+Result<std::vector<cv::Mat>> inbetweensOfDrawings(const Cut &cut, Interpolator &interpolator, int from, int to, int factor);
+
 struct GenerationProgress {
     int framesDone = 0;
     int framesTotal = 0;

@@ -129,6 +129,99 @@ private Q_SLOTS:
         QCOMPARE(r.exitCode, 2);
     }
 
+    void generateFollowsATimesheet()
+    {
+        QTemporaryDir dir;
+        const QString cut = dir.filePath(QStringLiteral("cut"));
+        test::writeCut(cut.toStdString(), test::movingDisc({48, 40}, 3, 4, 5));
+        const auto run = [&](const QString &out, const QString &factor, const QStringList &more = {}) {
+            return test::runCli(QStringList{QStringLiteral("generate"), cut, QStringLiteral("--motion-only"), QStringLiteral("--out"), out,
+                                            QStringLiteral("--factor"), factor, QStringLiteral("--progress"), QStringLiteral("none")} + more);
+        };
+        const auto pixelsEqual = [](const QString &a, const QString &b) {
+            const cv::Mat x = cv::imread(a.toStdString(), cv::IMREAD_UNCHANGED);
+            const cv::Mat y = cv::imread(b.toStdString(), cv::IMREAD_UNCHANGED);
+            return !x.empty() && !y.empty() && cv::norm(x, y, cv::NORM_INF) == 0;
+        };
+        // The whole sequences, to compare with: ×2 0002 is 1→2 at 1/2,
+        // 0004 is 2→3 at 1/2; ×4 0002 is 1→2 at 1/4.
+        const QString whole2 = dir.filePath(QStringLiteral("whole2")), whole4 = dir.filePath(QStringLiteral("whole4"));
+        QCOMPARE(run(whole2, QStringLiteral("2")).exitCode, 0);
+        QCOMPARE(run(whole4, QStringLiteral("4")).exitCode, 0);
+
+        // Held on twos with drawing 2 held three frames: 1 1 2 2 2 3 at ×2
+        // gives 1 1 1b 2 2 2 2b 3, the inbetweens only between different drawings.
+        Timesheet held;
+        held.duration = 6;
+        Column &column = held.addColumn();
+        const char *heldIds[] = {"1", "1", "2", "2", "2", "3"};
+        for (int i = 0; i < 6; ++i)
+            column.cells[size_t(i)] = Cell::ofDrawing(heldIds[i]);
+        const QString heldFile = dir.filePath(QStringLiteral("c001.xdts"));
+        QVERIFY(writeXdts(heldFile.toStdString(), held).ok());
+        const QString onHolds = dir.filePath(QStringLiteral("on-holds"));
+        auto r = run(onHolds, QStringLiteral("2"), {QStringLiteral("--timesheet"), heldFile});
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+        QCOMPARE(QDir(onHolds).entryList(QDir::Files), (QStringList{QStringLiteral("1b.png"), QStringLiteral("2b.png"), QStringLiteral("c001.xdts")}));
+        QVERIFY(pixelsEqual(QDir(onHolds).filePath(QStringLiteral("1b.png")), QDir(whole2).filePath(QStringLiteral("0002.png"))));
+        QVERIFY(pixelsEqual(QDir(onHolds).filePath(QStringLiteral("2b.png")), QDir(whole2).filePath(QStringLiteral("0004.png"))));
+        auto result = readXdts(QDir(onHolds).filePath(QStringLiteral("c001.xdts")).toStdString());
+        QVERIFY2(result.ok(), result.status().message.c_str());
+        QCOMPARE(result->duration, 8);
+        std::vector<std::string> cells;
+        for (const Cell &cell : result->columns.at(0).cells)
+            cells.push_back(cell.drawing);
+        QCOMPARE(cells, (std::vector<std::string>{"1", "1", "1b", "2", "2", "2", "2b", "3"}));
+
+        // On threes with one ○ on the second frame of drawing 1: only the
+        // 1/4 inbetween it asks for, and the sheet keeps its 7 frames.
+        Timesheet marked;
+        marked.duration = 7;
+        Column &m = marked.addColumn();
+        const char *markedIds[] = {"1", "1", "1", "2", "2", "2", "3"};
+        for (int i = 0; i < 7; ++i)
+            m.cells[size_t(i)] = Cell::ofDrawing(markedIds[i]);
+        m.cells[1].mark = CellMark::Tick1;
+        const QString markedFile = dir.filePath(QStringLiteral("marked.xdts"));
+        QVERIFY(writeXdts(markedFile.toStdString(), marked).ok());
+        const QString atMarks = dir.filePath(QStringLiteral("at-marks"));
+        r = run(atMarks, QStringLiteral("2"), {QStringLiteral("--timesheet"), markedFile});
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+        QVERIFY2(r.err.contains(QStringLiteral("1 inbetween")), qPrintable(r.err));
+        QCOMPARE(QDir(atMarks).entryList(QDir::Files), (QStringList{QStringLiteral("1a.png"), QStringLiteral("marked.xdts")}));
+        QVERIFY(pixelsEqual(QDir(atMarks).filePath(QStringLiteral("1a.png")), QDir(whole4).filePath(QStringLiteral("0002.png"))));
+        result = readXdts(QDir(atMarks).filePath(QStringLiteral("marked.xdts")).toStdString());
+        QVERIFY(result.ok());
+        cells.clear();
+        for (const Cell &cell : result->columns.at(0).cells)
+            cells.push_back(cell.drawing);
+        QCOMPARE(cells, (std::vector<std::string>{"1", "1a", "1a", "2", "2", "2", "3"}));
+
+        // A drawing the cut lacks is named; the rest is still made.
+        Timesheet unknown = held;
+        unknown.columns[0].cells[5] = Cell::ofDrawing("7");
+        const QString unknownFile = dir.filePath(QStringLiteral("unknown.xdts"));
+        QVERIFY(writeXdts(unknownFile.toStdString(), unknown).ok());
+        const QString partly = dir.filePath(QStringLiteral("partly"));
+        r = run(partly, QStringLiteral("2"), {QStringLiteral("--timesheet"), unknownFile});
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+        QVERIFY2(r.err.contains(QStringLiteral("drawing(s) 7")), qPrintable(r.err));
+        QCOMPARE(QDir(partly).entryList({QStringLiteral("*.png")}), QStringList{QStringLiteral("1b.png")});
+
+        // The result never replaces the sheet it reads; a damaged sheet is named.
+        r = run(dir.path(), QStringLiteral("2"), {QStringLiteral("--timesheet"), heldFile});
+        QCOMPARE(r.exitCode, 2);
+        QVERIFY2(r.err.contains(QStringLiteral("c001.xdts")), qPrintable(r.err));
+        QFile damaged(dir.filePath(QStringLiteral("damaged.xdts")));
+        QVERIFY(damaged.open(QIODevice::WriteOnly));
+        damaged.write("exchangeDigitalTimeSheet Save Data\n{\"version\": ");
+        damaged.close();
+        r = run(dir.filePath(QStringLiteral("none")), QStringLiteral("2"), {QStringLiteral("--timesheet"), damaged.fileName()});
+        QCOMPARE(r.exitCode, 3);
+        QVERIFY2(r.err.contains(QStringLiteral("damaged.xdts")), qPrintable(r.err));
+        QVERIFY(!QDir(dir.filePath(QStringLiteral("none"))).exists());
+    }
+
     void exportWritesSequencePreviewAndTimesheet()
     {
         QTemporaryDir dir;

@@ -4,6 +4,7 @@
 #include "generation/MotionAlignment.h"
 #include "generation/MotionInterpolator.h"
 #include "generation/NetworkInterpolator.h"
+#include "generation/SheetGeneration.h"
 #include "io/ImageIo.h"
 #include "util/SideBySide.h"
 
@@ -18,6 +19,7 @@
 #include <atomic>
 #include <stdexcept>
 #include <thread>
+#include <tuple>
 
 using namespace ib;
 
@@ -102,6 +104,111 @@ private Q_SLOTS:
         QCOMPARE(out[0].at<cv::Vec3f>(0, 0)[0], 101.f); // ¼
         QCOMPARE(out[1].at<cv::Vec3f>(0, 0)[0], 100.f); // ½
         QCOMPARE(out[2].at<cv::Vec3f>(0, 0)[0], 102.f); // ¾
+    }
+
+    // How sheet cells find the cut's drawings: the numbers in the file
+    // names when each file has its own, else the position; stems work too.
+    void drawingIdsFromFileNames()
+    {
+        const DrawingIds named({"A0002.png", "A0005.png", "A0009.png"});
+        QCOMPARE(named.indexFor("2"), 0);
+        QCOMPARE(named.indexFor("005"), 1);
+        QCOMPARE(named.indexFor("A0009"), 2);
+        QCOMPARE(named.indexFor("3"), -1);
+        QCOMPARE(named.idFor(2), std::string("9"));
+        QCOMPARE(named.idFor(3), std::string());
+        const DrawingIds sameNumbers({"a1.png", "b1.png"});
+        QCOMPARE(sameNumbers.idFor(0), std::string("1"));
+        QCOMPARE(sameNumbers.indexFor("2"), 1);
+        QCOMPARE(sameNumbers.indexFor("b1"), 1);
+    }
+
+    // Which inbetweens a sheet asks for, worked out by hand from the
+    // rules of resultTimesheet().
+    void sheetAsksForItsInbetweens()
+    {
+        // ×2 sequence frames: drawing i at 2i, its 1/2 at 2i+1; ×4: 4i + q.
+        QCOMPARE(sequenceFrameFor(2, 0, 1, 2), 1);
+        QCOMPARE(sequenceFrameFor(4, 1, 2, 1), 5);
+        QCOMPARE(sequenceFrameFor(4, 2, 3, 2), 10);
+        QCOMPARE(sequenceFrameFor(2, 0, 1, 1), -1); // ×2 has no quarters
+        QCOMPARE(sequenceFrameFor(2, 0, 2, 2), -1); // not consecutive drawings
+
+        const DrawingIds ids({"1.png", "2.png", "3.png"});
+        const auto sheetOf = [](std::vector<std::string> drawings) {
+            Timesheet sheet;
+            sheet.duration = int(drawings.size());
+            Column &column = sheet.addColumn();
+            for (size_t i = 0; i < drawings.size(); ++i)
+                column.cells[i] = Cell::ofDrawing(drawings[i]);
+            return sheet;
+        };
+        const auto summary = [](const SheetNeeds &needs) {
+            std::vector<std::vector<int>> rows; // from, to, factor, quarters...
+            for (const SheetInbetween &n : needs.inbetweens) {
+                rows.push_back({n.from, n.to, n.factor});
+                rows.back().insert(rows.back().end(), n.quarters.begin(), n.quarters.end());
+            }
+            return rows;
+        };
+        // Holds: nothing across them, each change once.
+        const Timesheet held = sheetOf({"1", "1", "2", "2", "2", "3"});
+        auto needs = sheetInbetweens(held, 2, ids, false);
+        QVERIFY(needs.ok());
+        QCOMPARE(summary(*needs), (std::vector<std::vector<int>>{{0, 1, 2, 2}, {1, 2, 2, 2}}));
+        QVERIFY(sheetInbetweens(held, 2, ids, true)->inbetweens.empty()); // the ×2 sequence has both
+        QCOMPARE(summary(*sheetInbetweens(held, 4, ids, false)), (std::vector<std::vector<int>>{{0, 1, 4, 1, 2, 3}, {1, 2, 4, 1, 2, 3}}));
+        // 1 → 3 → 2: pairs the sequence lacks; 1 → 3 again is not asked twice.
+        const Timesheet jump = sheetOf({"1", "3", "2", "1", "3"});
+        QCOMPARE(summary(*sheetInbetweens(jump, 2, ids, true)), (std::vector<std::vector<int>>{{0, 2, 2, 2}, {2, 1, 2, 2}, {1, 0, 2, 2}}));
+        // On threes with ○ on the 2nd and 3rd frames of drawing 1: 1/3 and
+        // 2/3 of the way, the nearest quarters 1/4 and 3/4; nothing else.
+        Timesheet marked = sheetOf({"1", "1", "1", "2", "2", "2", "3"});
+        marked.columns[0].cells[1].mark = CellMark::Tick1;
+        marked.columns[0].cells[2].mark = CellMark::Tick1;
+        QVERIFY(!sheetGeneratesWholeSequence(marked));
+        QVERIFY(sheetGeneratesWholeSequence(held));
+        QCOMPARE(summary(*sheetInbetweens(marked, 2, ids, false)), (std::vector<std::vector<int>>{{0, 1, 4, 1, 3}}));
+        // A drawing the cut lacks is reported, not generated.
+        needs = sheetInbetweens(sheetOf({"1", "1", "7", "2"}), 2, ids, false);
+        QVERIFY(needs.ok());
+        QCOMPARE(needs->unknownDrawings, std::vector<std::string>{"7"});
+        QVERIFY(needs->inbetweens.empty());
+    }
+
+    // Each asked-for inbetween reaches the callback once, made in SPEC.md
+    // §5's order; a cancel or a failed save stops the run.
+    void sheetInbetweensAreMadeAndHandedOver()
+    {
+        Cut cut;
+        for (int i = 1; i <= 3; ++i) {
+            cut.files.push_back(std::to_string(i) + ".png");
+            cut.drawings.push_back(tagged(float(i)));
+        }
+        const std::vector<SheetInbetween> needs{{0, 2, 4, {1, 3}}, {1, 0, 2, {2}}};
+        RecordingInterpolator net;
+        std::vector<std::tuple<size_t, size_t, float>> taken;
+        const auto take = [&](size_t item, size_t k, const cv::Mat &image) {
+            taken.emplace_back(item, k, image.at<cv::Vec3f>(0, 0)[0]);
+            return Status::success();
+        };
+        QVERIFY(makeSheetInbetweens(cut, net, needs, nullptr, take).ok());
+        // 1→3: ½ = 100 from the pair, ¼ = 101, ¾ = 102; then 2→1: 103.
+        QCOMPARE(taken, (std::vector<std::tuple<size_t, size_t, float>>{{0, 0, 101.f}, {0, 1, 102.f}, {1, 0, 103.f}}));
+
+        CancelToken cancel;
+        cancel.cancel();
+        taken.clear();
+        QCOMPARE(makeSheetInbetweens(cut, net, needs, &cancel, take).code, StatusCode::Cancelled);
+        QVERIFY(taken.empty());
+        int calls = 0;
+        const Status failed = makeSheetInbetweens(cut, net, needs, nullptr, [&](size_t, size_t, const cv::Mat &) {
+            ++calls;
+            return Status::failure("disk full");
+        });
+        QCOMPARE(failed.message, std::string("disk full"));
+        QCOMPARE(calls, 1);
+        QCOMPARE(makeSheetInbetweens(cut, net, {{0, 5, 2, {2}}}, nullptr, take).code, StatusCode::BadInput);
     }
 
     // A held drawing is repeated, never blended: no network call.
