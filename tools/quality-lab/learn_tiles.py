@@ -142,10 +142,11 @@ def paste(A,C,rows,pc):
         if q: out[y:y+T,x:x+T]=C[y:y+T,x:x+T]
     return out
 def both(X): return (X[:,NAMES.index('logna')]>0)&(X[:,NAMES.index('lognc')]>0)
-if __name__=='__main__':
-    R=build(); X,D,S=R['X'],R['D'],R['S']; keep=D!=0; X,D,S=X[keep],D[keep],S[keep]
-    y=(D>0).astype(float); w=np.abs(D); tr=~np.isin(S,HOLD); te=~tr; bo=both(X)
-    print(f'tiles: train {tr.sum()} ({len(np.unique(S[tr]))} seqs), held out {te.sum()} ({len(np.unique(S[te]))} seqs: seeds {list(HOLD)}), C better on {y[tr].mean():.2f} of train tiles ({(w*y)[tr].sum()/w[tr].sum():.2f} by weight); both A and C inked on {bo.mean():.2f} ({(w*bo).sum()/w.sum():.2f} by weight)')
+def run(R,hold=HOLD):
+    # train on R (build()'s arrays) less the seeds in hold, print held-out accuracy and the shared table
+    X,D,S=R['X'],R['D'],R['S']; keep=D!=0; X,D,S=X[keep],D[keep],S[keep]
+    y=(D>0).astype(float); w=np.abs(D); tr=~np.isin(S,hold); te=~tr; bo=both(X)
+    print(f'tiles: train {tr.sum()} ({len(np.unique(S[tr]))} seqs), held out {te.sum()} ({len(np.unique(S[te]))} seqs: seeds {list(hold)}), C better on {y[tr].mean():.2f} of train tiles ({(w*y)[tr].sum()/w[tr].sum():.2f} by weight); both A and C inked on {bo.mean():.2f} ({(w*bo).sum()/w.sum():.2f} by weight)')
     wc=np.minimum(w,np.quantile(w[tr],0.99))
     # "/both": trained and applied only where A and C both have ink in the
     # tile (as fb_tile, which never blanks a tile nor fills an empty one)
@@ -181,3 +182,4 @@ if __name__=='__main__':
         print('done',s,flush=True)
     print(f'{"":26s} mean5  '+' '.join(f'{s[:12]:>12s}' for s in PICK))
     for k,v in tot.items(): print(f'{k:26s} {np.mean(v):.3f}  '+' '.join(f'{x:12.3f}' for x in v))
+if __name__=='__main__': run(build())
