@@ -153,7 +153,7 @@ QString CutSession::keyForCell(const Cell &cell) const
         const int to = indexForId(cell.to);
         if (from < 0 || to < 0)
             return QStringLiteral("missing:%1").arg(QString::fromStdString(cell.drawing));
-        return generatedKey(from, to, std::clamp(int(std::lround(cell.fraction * 4)), 1, 3));
+        return generatedKey(from, to, quarterOf(cell.fraction));
     }
     const int index = indexForId(cell.drawing);
     if (index < 0)

@@ -56,7 +56,7 @@ Result<std::map<InbetweenKey, std::vector<std::string>>> inbetweenFileNames(cons
             const int to = ids.indexFor(cell.to);
             if (from < 0 || to < 0)
                 continue;
-            const InbetweenKey key{from, to, std::clamp(int(std::lround(cell.fraction * 4)), 1, 3)};
+            const InbetweenKey key{from, to, quarterOf(cell.fraction)};
             if (!isPlainFileStem(cell.drawing))
                 return Status::badInput(toStd(TrainText::tr("%1: the inbetween %2 of column %3 cannot be a file name")
                                                   .arg(sheetFile, QString::fromStdString(cell.drawing), QString::fromStdString(column.name))));

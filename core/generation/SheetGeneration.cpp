@@ -46,7 +46,7 @@ Result<SheetNeeds> sheetInbetweens(const Timesheet &sheet, int factor, const Dra
         }
         SheetInbetween item{from, to, 2, {}};
         for (double f : pair.fractions) {
-            const int q = std::clamp(int(std::lround(f * 4)), 1, 3);
+            const int q = quarterOf(f);
             if ((beyondSequence && sequenceFrameFor(factor, from, to, q) >= 0) || !seen.insert({from, to, q}).second)
                 continue;
             item.quarters.push_back(q);

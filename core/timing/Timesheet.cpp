@@ -531,9 +531,11 @@ std::optional<int> parseDurationLabel(std::string_view text, int fps)
     return int(total);
 }
 
+int quarterOf(double fraction) { return std::clamp(int(std::lround(fraction * 4)), 1, 3); }
+
 std::string generatedDrawingName(const std::string &from, double fraction, int group, const std::string &to)
 {
-    const int quarter = std::clamp(int(std::lround(fraction * 4)), 1, 3);
+    const int quarter = quarterOf(fraction);
     constexpr int kGroups = 26 / 3; // a–x: eight groups of three letters
     if (group >= 0 && group < kGroups)
         return from + char('a' + group * 3 + quarter - 1);

@@ -136,6 +136,10 @@ bool endsSecond(int frameIndex, int fps = 24);
 // frames ≥ fps in the seconds+frames form.
 std::optional<int> parseDurationLabel(std::string_view text, int fps = 24);
 
+// The quarter (1, 2 or 3) nearest a generated cell's fraction: 0.25 → 1,
+// 0.5 → 2, 0.75 → 3; anything else to the nearest of those.
+int quarterOf(double fraction);
+
 // Name of a generated drawing: the source id plus a letter, 'a'/'b'/'c' for
 // 1/4, 1/2, 3/4 — the same fraction always has the same letter, so the 1/2
 // frame is "1b" at factor 2 and at factor 4. `group` picks a further set of

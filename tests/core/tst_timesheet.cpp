@@ -435,6 +435,18 @@ private Q_SLOTS:
         QTest::newRow("empty cel") << QStringLiteral("1 x x 2") << 2 << QString() << 0.0 << QStringLiteral("an empty cel");
         QTest::newRow("outside") << QStringLiteral("1 1 2") << 3 << QString() << 0.0 << QStringLiteral("outside the sheet");
     }
+    // The quarter a fraction goes to: a ○ at 1/3 of a hold gives 1/4, at 2/3 gives 3/4.
+    void quarterOfAFraction()
+    {
+        QCOMPARE(quarterOf(0.25), 1);
+        QCOMPARE(quarterOf(0.5), 2);
+        QCOMPARE(quarterOf(0.75), 3);
+        QCOMPARE(quarterOf(1.0 / 3), 1);
+        QCOMPARE(quarterOf(2.0 / 3), 3);
+        QCOMPARE(quarterOf(0.05), 1);
+        QCOMPARE(quarterOf(0.99), 3);
+    }
+
     void markingInbetweens()
     {
         QFETCH(QString, sheet);
