@@ -37,10 +37,7 @@ QString generatedFile(const QString &folder, int factor, const QString &key)
     int from = 0, to = 0, q = 0;
     if (folder.isEmpty() || !parseGeneratedKey(key, &from, &to, &q))
         return {};
-    const int plan = sequenceFrameFor(factor, from, to, q);
-    if (plan >= 0)
-        return QDir(folder).filePath(QString::fromStdString(frameFileName(plan, ".png")));
-    return QDir(folder).filePath(QStringLiteral("extra/%1_%2_%3.png").arg(from + 1).arg(to + 1).arg(q));
+    return QString::fromStdString(resultFileFor(folder.toStdString(), factor, from, to, q).string());
 }
 
 } // namespace

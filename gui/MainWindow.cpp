@@ -77,14 +77,6 @@ bool isDrawingFile(const QString &path)
     return isDrawingExtension(QFileInfo(path).suffix().toLower().prepend(QLatin1Char('.')).toStdString());
 }
 
-// The .xdts of a folder, if any (natural order, first one).
-QString findXdts(const QString &folder)
-{
-    QStringList found = QDir(folder).entryList({QStringLiteral("*.xdts"), QStringLiteral("*.XDTS")}, QDir::Files, QDir::Name);
-    std::sort(found.begin(), found.end(), [](const QString &a, const QString &b) { return naturalLess(a.toStdString(), b.toStdString()); });
-    return found.isEmpty() ? QString() : QDir(folder).filePath(found.front());
-}
-
 QJsonObject onionToJson(const OnionSkinOptions &o)
 {
     QJsonObject j;
@@ -131,7 +123,7 @@ void chooseTiming(LoadedCut &out, const std::optional<Project> &project)
     if (project && !project->timesheetFile.empty())
         xdts = QString::fromStdString(project->timesheetFile.string());
     else if (!(project && project->timesheet))
-        xdts = findXdts(s.folder());
+        xdts = QString::fromStdString(findTimesheet(s.folder().toStdString()).string());
     if (!xdts.isEmpty()) {
         auto sheet = readXdts(xdts.toStdString());
         if (sheet.ok()) {

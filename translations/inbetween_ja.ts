@@ -921,6 +921,20 @@ Run &apos;inbetween COMMAND --help&apos; for the options of a command.</source>
 
 各コマンドのオプションは &apos;inbetween COMMAND --help&apos; で表示されます。</translation>
     </message>
+    <message>
+        <source>Write the ×factor sequence and also the inbetweens this XDTS timesheet needs beyond it (between drawings its columns jump between, at quarters the factor skips), in extra/, as the window keeps a result: the folder then opens in the window with that timing.</source>
+        <translation>×倍率の連番に加えて、この XDTS タイムシートが連番以外に必要とする中割り（列が飛ぶ絵の間、倍率にない 1/4 位置）を、ウィンドウが結果を保存するのと同じ形で extra/ に書き出します。フォルダーはそのタイミングのままウィンドウで開けます。</translation>
+    </message>
+    <message>
+        <source>--timesheet and --with-timesheet cannot be used together</source>
+        <translation>--timesheet と --with-timesheet は同時に使えません</translation>
+    </message>
+    <message numerus="yes">
+        <source>Wrote %1 frames, frames.json and %n inbetween(s) for the timesheet %2 to %3</source>
+        <translation>
+            <numerusform>%1 フレーム、frames.json と、タイムシート %2 のための %n 枚の中割りを %3 に書き出しました</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>Cut</name>
@@ -1281,6 +1295,14 @@ Run &apos;inbetween COMMAND --help&apos; for the options of a command.</source>
     <message>
         <source>CPU, GPU and time values must not be negative</source>
         <translation>CPU、GPU、時間の値を負にはできません</translation>
+    </message>
+    <message>
+        <source>the timesheet of task %1 is not a path</source>
+        <translation>タスク %1 のタイムシートがパスではありません</translation>
+    </message>
+    <message>
+        <source>the timesheet of task %1 is not an absolute path</source>
+        <translation>タスク %1 のタイムシートが絶対パスではありません</translation>
     </message>
 </context>
 <context>

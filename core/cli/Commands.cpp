@@ -14,6 +14,7 @@
 #include "util/Text.h"
 
 #include <QCoreApplication>
+#include <QFileInfo>
 #include <QJsonDocument>
 #include <QJsonObject>
 
@@ -224,6 +225,17 @@ int runTrain(const QStringList &arguments)
 
 namespace {
 
+void noteUnknownDrawings(const SheetNeeds &needs, const QString &sheetFile, const Cut &cut)
+{
+    if (needs.unknownDrawings.empty())
+        return;
+    QStringList unknown;
+    for (const std::string &id : needs.unknownDrawings)
+        unknown << QString::fromStdString(id);
+    printError(TrainText::tr("Note: %1 names drawing(s) %2 that %3 does not have; no inbetweens are made next to them")
+                   .arg(sheetFile, unknown.join(QStringLiteral(", ")), displayPath(cut.folder)));
+}
+
 // `generate --timesheet`: the inbetweens the sheet asks for, each saved under
 // the name the result sheet gives it, then that sheet (written last, so its
 // presence means the inbetweens it names are there).
@@ -237,13 +249,7 @@ int generateForSheet(const Cut &cut, Interpolator &interpolator, const Timesheet
     auto needs = sheetInbetweens(sheet, factor, ids, false);
     if (!needs.ok())
         return report(needs.status());
-    if (!needs->unknownDrawings.empty()) {
-        QStringList unknown;
-        for (const std::string &id : needs->unknownDrawings)
-            unknown << QString::fromStdString(id);
-        printError(TrainText::tr("Note: %1 names drawing(s) %2 that %3 does not have; no inbetweens are made next to them")
-                       .arg(sheetFile, unknown.join(QStringLiteral(", ")), displayPath(cut.folder)));
-    }
+    noteUnknownDrawings(*needs, sheetFile, cut);
     auto names = inbetweenFileNames(*result, ids, sheetFile);
     if (!names.ok())
         return report(names.status());
@@ -317,7 +323,12 @@ int runGenerate(const QStringList &arguments)
                                                      "(never across a hold), or exactly at its ○ marks. Writes each inbetween named as the "
                                                      "result's timesheet names it (1b.png ...) and that timesheet, instead of the ×factor sequence."),
                                        QStringLiteral("FILE"));
-    parser.addOptions({model, motionOnly, mode, out, factor, timesheet, format, device, precision, threads, tile, progress});
+    const QCommandLineOption withTimesheet(QStringLiteral("with-timesheet"),
+                                           TrainText::tr("Write the ×factor sequence and also the inbetweens this XDTS timesheet needs beyond it "
+                                                         "(between drawings its columns jump between, at quarters the factor skips), in extra/, "
+                                                         "as the window keeps a result: the folder then opens in the window with that timing."),
+                                           QStringLiteral("FILE"));
+    parser.addOptions({model, motionOnly, mode, out, factor, timesheet, withTimesheet, format, device, precision, threads, tile, progress});
     if (auto code = parseOrExit(parser, arguments, TrainText::tr("Generate the inbetweens of a cut with a trained model, or from motion alone.")))
         return *code;
     if (parser.positionalArguments().size() != 1)
@@ -348,9 +359,12 @@ int runGenerate(const QStringList &arguments)
     if (!dev.ok())
         return report(dev.status());
 
+    if (parser.isSet(timesheet) && parser.isSet(withTimesheet))
+        return usageError(TrainText::tr("--timesheet and --with-timesheet cannot be used together"));
+    const QString sheetFile = parser.isSet(timesheet) ? parser.value(timesheet) : parser.value(withTimesheet);
     std::optional<Timesheet> sheet;
-    if (parser.isSet(timesheet)) {
-        auto read = readXdts(parser.value(timesheet).toStdString());
+    if (!sheetFile.isEmpty()) {
+        auto read = readXdts(sheetFile.toStdString());
         if (!read.ok())
             return report(read.status());
         sheet = std::move(*read);
@@ -388,27 +402,64 @@ int runGenerate(const QStringList &arguments)
                        .arg(QString::fromLatin1(modeName(motion->mode())), QString::fromStdString(describeMotion(motion->motion(), motion->mode()))));
         interpolator = std::move(motion);
     }
-    if (sheet)
-        return generateForSheet(*cut, *interpolator, *sheet, parser.value(timesheet), f, parser.value(out), "." + ext.toStdString(), *style);
+    if (sheet && parser.isSet(timesheet))
+        return generateForSheet(*cut, *interpolator, *sheet, sheetFile, f, parser.value(out), "." + ext.toStdString(), *style);
 
     GenerationRequest request;
     request.factor = f;
     request.outputFolder = parser.value(out).toStdString();
     request.extension = "." + ext.toStdString();
+
+    // --with-timesheet: what the sheet needs beyond the sequence, made first,
+    // so that frames.json (written last) still means everything is there.
+    std::vector<SheetInbetween> extras;
+    if (sheet) {
+        auto needs = sheetInbetweens(*sheet, f, DrawingIds(cut->files), true);
+        if (!needs.ok())
+            return report(Status::badInput(toStd(TrainText::tr("%1: %2").arg(sheetFile, QString::fromStdString(needs.status().message)))));
+        noteUnknownDrawings(*needs, sheetFile, *cut);
+        extras = std::move(needs->inbetweens);
+    }
+    int extrasTotal = 0;
+    for (const SheetInbetween &need : extras)
+        extrasTotal += int(need.quarters.size());
+    const int sequenceTotal = int(planFrames(cut->count(), f).size());
+
     TerminalProgress bar(*style);
     GenerationCallbacks callbacks;
     FrameProgress frameProgress(bar, TrainText::tr("generate"));
-    callbacks.onProgress = [&](const GenerationProgress &p) { frameProgress.update(p.framesDone, p.framesTotal); };
+    callbacks.onProgress = [&](const GenerationProgress &p) {
+        frameProgress.update(extrasTotal + p.framesDone, extrasTotal + p.framesTotal);
+    };
     CancelToken cancel;
     Status status;
+    int extrasDone = 0;
     {
         InterruptWatcher watcher([&] { cancel.cancel(); });
-        status = generateSequence(*cut, *interpolator, request, &cancel, callbacks);
+        if (!extras.empty()) {
+            std::error_code ec;
+            std::filesystem::remove(request.outputFolder / "frames.json", ec);
+            frameProgress.update(0, extrasTotal + sequenceTotal);
+            status = makeSheetInbetweens(*cut, *interpolator, extras, &cancel, [&](size_t item, size_t k, const cv::Mat &image) {
+                const SheetInbetween &need = extras[item];
+                const std::filesystem::path file = resultFileFor(request.outputFolder, f, need.from, need.to, need.quarters[k], request.extension);
+                std::error_code dirError;
+                std::filesystem::create_directories(file.parent_path(), dirError);
+                Status saved = saveDrawing(file, image);
+                if (saved.ok())
+                    frameProgress.update(++extrasDone, extrasTotal + sequenceTotal);
+                return saved;
+            });
+        }
+        if (status.ok())
+            status = generateSequence(*cut, *interpolator, request, &cancel, callbacks);
     }
     bar.finish();
-    if (status.ok())
-        printError(TrainText::tr("Wrote %1 frames and frames.json to %2")
-                       .arg(planFrames(cut->count(), f).size()).arg(parser.value(out)));
+    if (status.ok() && extras.empty())
+        printError(TrainText::tr("Wrote %1 frames and frames.json to %2").arg(sequenceTotal).arg(parser.value(out)));
+    else if (status.ok())
+        printError(TrainText::tr("Wrote %1 frames, frames.json and %n inbetween(s) for the timesheet %2 to %3", "", extrasDone)
+                       .arg(sequenceTotal).arg(QFileInfo(sheetFile).fileName(), parser.value(out)));
     return report(status);
 }
 

@@ -16,6 +16,7 @@
 #include "farm/SlurmScript.h"
 #include "io/AtomicFile.h"
 #include "io/Cut.h"
+#include "timing/Xdts.h"
 #include "training/TrainingSettings.h"
 
 #include <QCoreApplication>
@@ -87,6 +88,8 @@ Status writeCutInfo(const QString &root, const FarmCut &cut, const FarmSettings 
     o[QStringLiteral("frames")] = farm::framesFolder();
     o[QStringLiteral("factor")] = settings.factor;
     o[QStringLiteral("preset")] = settings.preset;
+    if (!cut.timesheet.isEmpty())
+        o[QStringLiteral("timesheet")] = cut.timesheet;
     const QString folder = QDir(root).filePath(cut.folder);
     if (!QDir().mkpath(folder))
         return Status::failure(FarmText::tr("Cannot create %1").arg(folder).toStdString());
@@ -199,6 +202,15 @@ int runSubmit(const QStringList &arguments)
         cut.task = int(episode.cuts.size()) + 1;
         cut.name = QFileInfo(source).fileName();
         cut.source = source;
+        // The cut's own timesheet, as the window would open it. Read now, so
+        // that a damaged sheet stops the submission instead of a task hours later.
+        const std::filesystem::path sheet = findTimesheet(source.toStdString());
+        if (!sheet.empty()) {
+            auto read = readXdts(sheet);
+            if (!read.ok())
+                return report(read.status());
+            cut.timesheet = QString::fromStdString(sheet.string());
+        }
         episode.cuts.push_back(cut);
     }
     for (FarmCut &cut : episode.cuts)

@@ -107,6 +107,8 @@ QJsonObject episodeToJson(const FarmEpisode &episode)
         c[QStringLiteral("name")] = cut.name;
         c[QStringLiteral("source")] = cut.source;
         c[QStringLiteral("folder")] = cut.folder;
+        if (!cut.timesheet.isEmpty())
+            c[QStringLiteral("timesheet")] = cut.timesheet;
         cuts.append(c);
     }
     QJsonObject root;
@@ -157,12 +159,18 @@ Result<FarmEpisode> episodeFromJson(const QJsonObject &json, const QString &file
         cut.name = o.value(QStringLiteral("name")).toString();
         cut.source = o.value(QStringLiteral("source")).toString();
         cut.folder = o.value(QStringLiteral("folder")).toString();
+        const QJsonValue timesheet = o.value(QStringLiteral("timesheet"));
+        if (!timesheet.isUndefined() && !timesheet.isString())
+            return bad(FarmText::tr("the timesheet of task %1 is not a path").arg(cut.task));
+        cut.timesheet = timesheet.toString();
         if (cut.task < 1 || tasks.contains(cut.task))
             return bad(FarmText::tr("task numbers must be positive and distinct"));
         if (!isPlainName(cut.folder) || folders.contains(cut.folder))
             return bad(FarmText::tr("cut folder '%1' is not a plain, distinct name").arg(cut.folder));
         if (cut.source.isEmpty() || !QDir::isAbsolutePath(cut.source))
             return bad(FarmText::tr("the source of task %1 is not an absolute path").arg(cut.task));
+        if (!cut.timesheet.isEmpty() && !QDir::isAbsolutePath(cut.timesheet))
+            return bad(FarmText::tr("the timesheet of task %1 is not an absolute path").arg(cut.task));
         tasks.insert(cut.task);
         folders.insert(cut.folder);
         episode.cuts.push_back(cut);

@@ -13,7 +13,9 @@
 //       generate.jsonl         generation progress of the last attempt
 //       task.log               messages of train and generate
 //       status.json            the task's state (see FarmStatus.h)
-//       frames/                generated frames and frames.json
+//       frames/                generated frames and frames.json, and in
+//                              frames/extra/ what the cut's timesheet needs
+//                              beyond the sequence
 //       cut.ibproj             project file for the GUI, once generated
 //
 // Cut paths only ever travel as data: JSON here, argument lists to the
@@ -46,6 +48,9 @@ struct FarmCut {
     QString name;      // the cut folder's own name, for people
     QString source;    // absolute path of the cut's drawings
     QString folder;    // the task's folder under ROOT, e.g. "0001-C012"
+    // Absolute path of the XDTS timesheet the cut is generated with (the
+    // cut folder's own, found at submit: findTimesheet()); empty for none.
+    QString timesheet;
 };
 
 struct FarmEpisode {

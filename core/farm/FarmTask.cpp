@@ -356,10 +356,14 @@ Status runFarmTask(const QString &root, int task, const FarmTaskEnvironment &env
     record.state = FarmCutState::Generating;
     writeTaskRecord(folder.path(), record);
     say(TaskText::tr("generating ×%1 from iteration %2").arg(settings.factor).arg(checkpoint.iteration));
-    const QStringList args{QStringLiteral("generate"), QStringLiteral("--model"), model, QStringLiteral("--out"), framesDir,
-                           QStringLiteral("--factor"), QString::number(settings.factor), QStringLiteral("--device"), settings.device,
-                           QStringLiteral("--threads"), QString::number(threads), QStringLiteral("--progress"), QStringLiteral("json"),
-                           QStringLiteral("--"), cut.source};
+    QStringList args{QStringLiteral("generate"), QStringLiteral("--model"), model, QStringLiteral("--out"), framesDir,
+                     QStringLiteral("--factor"), QString::number(settings.factor), QStringLiteral("--device"), settings.device,
+                     QStringLiteral("--threads"), QString::number(threads), QStringLiteral("--progress"), QStringLiteral("json")};
+    // The sequence plus what the cut's timesheet needs beyond it, kept as the
+    // window keeps a result, so the cut opens there with its timing.
+    if (!cut.timesheet.isEmpty())
+        args << QStringLiteral("--with-timesheet") << cut.timesheet;
+    args << QStringLiteral("--") << cut.source;
     const qint64 logOffset = fileSize(taskLog);
     const ChildResult r = runChild(env, args, taskLog, {}, folder.filePath(farm::generateLogFile()));
     if (r.stopForwarded || env.stopRequested() || env.timeLimitWarning() || (r.started && !r.crashed && r.exitCode == 130))
@@ -373,6 +377,7 @@ Status runFarmTask(const QString &root, int task, const FarmTaskEnvironment &env
     project.checkpoint = model.toStdString();
     project.generatedFolder = framesDir.toStdString();
     project.generatedFactor = settings.factor;
+    project.timesheetFile = cut.timesheet.toStdString();
     project.training = checkpoint.settings;
     const Status saved = saveProject(project, folder.filePath(farm::projectFile()).toStdString());
     if (!saved.ok())

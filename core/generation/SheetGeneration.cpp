@@ -26,6 +26,15 @@ int sequenceFrameFor(int factor, int from, int to, int quarter)
     return from * factor + quarter * factor / 4;
 }
 
+std::filesystem::path resultFileFor(const std::filesystem::path &folder, int factor, int from, int to, int quarter,
+                                    const std::string &extension)
+{
+    const int frame = sequenceFrameFor(factor, from, to, quarter);
+    if (frame >= 0)
+        return folder / frameFileName(frame, extension);
+    return folder / "extra" / (std::to_string(from + 1) + "_" + std::to_string(to + 1) + "_" + std::to_string(quarter) + extension);
+}
+
 Result<SheetNeeds> sheetInbetweens(const Timesheet &sheet, int factor, const DrawingIds &ids, bool beyondSequence)
 {
     auto pairs = inbetweenPairs(sheet, factor);

@@ -15,6 +15,7 @@
 #include "timing/DrawingIds.h"
 #include "timing/Timesheet.h"
 
+#include <filesystem>
 #include <functional>
 #include <string>
 #include <vector>
@@ -42,6 +43,14 @@ bool sheetGeneratesWholeSequence(const Timesheet &sheet);
 // The frame of the ×factor sequence (an index into planFrames()) that is
 // the inbetween from → to at quarter/4, or −1 when the sequence has none.
 int sequenceFrameFor(int factor, int from, int to, int quarter);
+
+// Where a project's result folder keeps the inbetween from → to at
+// quarter/4: its frame of the ×factor sequence (0001.png …) when the
+// sequence has one, else extra/<from+1>_<to+1>_<quarter>.png. The window
+// and `inbetween generate --with-timesheet` (which the farm runs) both keep
+// results this way, so the window opens a farm's result with its timing.
+std::filesystem::path resultFileFor(const std::filesystem::path &folder, int factor, int from, int to, int quarter,
+                                    const std::string &extension = ".png");
 
 // What `sheet` at `factor` needs from the cut's drawings. With
 // `beyondSequence`, what the ×factor sequence already holds is left out.

@@ -1,5 +1,6 @@
 #include "timing/Xdts.h"
 #include "io/AtomicFile.h"
+#include "io/Cut.h"
 #include "io/JsonText.h"
 #include "util/Text.h"
 
@@ -9,6 +10,7 @@
 #include <QJsonParseError>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 
 namespace ib {
@@ -391,6 +393,24 @@ Result<Timesheet> parseXdts(const QByteArray &input, const std::filesystem::path
     if (!document.isObject())
         return r.failWhole(XdtsText::tr("the data after the first line is not a JSON object"));
     return timesheetFromXdtsJson(document.object(), path);
+}
+
+std::filesystem::path findTimesheet(const std::filesystem::path &folder)
+{
+    std::vector<std::string> names;
+    std::error_code ec;
+    for (std::filesystem::directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec)) {
+        const std::string name = it->path().filename().string();
+        std::string extension = it->path().extension().string();
+        std::transform(extension.begin(), extension.end(), extension.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+        std::error_code typeError;
+        // Hidden files are left out, as the window's file listing leaves them out.
+        if (extension == ".xdts" && name.front() != '.' && it->is_regular_file(typeError))
+            names.push_back(name);
+    }
+    if (names.empty())
+        return {};
+    return folder / *std::min_element(names.begin(), names.end(), naturalLess);
 }
 
 Result<Timesheet> readXdts(const std::filesystem::path &path)

@@ -42,6 +42,11 @@ Result<Timesheet> readXdts(const std::filesystem::path &path);
 // Parses the bytes of an .xdts file; `path` only names it in messages.
 Result<Timesheet> parseXdts(const QByteArray &bytes, const std::filesystem::path &path);
 
+// The timesheet a cut folder carries: its first .xdts file in natural
+// order (the one the window opens the cut with, and the one `inbetween
+// farm` follows), or an empty path when it has none.
+std::filesystem::path findTimesheet(const std::filesystem::path &folder);
+
 // Writes the sheet as .xdts atomically (temporary file, then rename).
 Status writeXdts(const std::filesystem::path &path, const Timesheet &sheet);
 // The file contents: header line, newline, JSON. Fails when the sheet breaks

@@ -129,6 +129,89 @@ private Q_SLOTS:
         QCOMPARE(r.exitCode, 2);
     }
 
+    // --with-timesheet: the whole sequence as without it, and what the
+    // sheet needs beyond it in extra/, where the window looks for it.
+    void generateWithATimesheetKeepsTheWindowsLayout()
+    {
+        QTemporaryDir dir;
+        const QString cut = dir.filePath(QStringLiteral("cut"));
+        test::writeCut(cut.toStdString(), test::movingDisc({48, 40}, 3, 4, 5));
+        const auto run = [&](const QString &out, const QString &factor, const QStringList &more = {}) {
+            return test::runCli(QStringList{QStringLiteral("generate"), cut, QStringLiteral("--motion-only"), QStringLiteral("--out"), out,
+                                            QStringLiteral("--factor"), factor, QStringLiteral("--progress"), QStringLiteral("none")} + more);
+        };
+        const auto pixelsEqual = [](const QString &a, const QString &b) {
+            const cv::Mat x = cv::imread(a.toStdString(), cv::IMREAD_UNCHANGED);
+            const cv::Mat y = cv::imread(b.toStdString(), cv::IMREAD_UNCHANGED);
+            return !x.empty() && !y.empty() && cv::norm(x, y, cv::NORM_INF) == 0;
+        };
+        const QStringList sequence2{QStringLiteral("0001.png"), QStringLiteral("0002.png"), QStringLiteral("0003.png"),
+                                    QStringLiteral("0004.png"), QStringLiteral("0005.png"), QStringLiteral("frames.json")};
+        const QString whole2 = dir.filePath(QStringLiteral("whole2")), whole4 = dir.filePath(QStringLiteral("whole4"));
+        QCOMPARE(run(whole2, QStringLiteral("2")).exitCode, 0);
+        QCOMPARE(run(whole4, QStringLiteral("4")).exitCode, 0);
+
+        // 1 1 3 3 jumps from drawing 1 to 3: at ×2 the 1→3 inbetween is
+        // not in the sequence, so it goes to extra/1_3_2.png.
+        Timesheet jump;
+        jump.duration = 4;
+        Column &column = jump.addColumn();
+        const char *ids[] = {"1", "1", "3", "3"};
+        for (int i = 0; i < 4; ++i)
+            column.cells[size_t(i)] = Cell::ofDrawing(ids[i]);
+        const QString jumpFile = dir.filePath(QStringLiteral("jump.xdts"));
+        QVERIFY(writeXdts(jumpFile.toStdString(), jump).ok());
+        const QString layout = dir.filePath(QStringLiteral("layout"));
+        auto r = run(layout, QStringLiteral("2"), {QStringLiteral("--with-timesheet"), jumpFile});
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+        QCOMPARE(QDir(layout).entryList(QDir::Files), sequence2);
+        QCOMPARE(QDir(layout + QStringLiteral("/extra")).entryList(QDir::Files), QStringList{QStringLiteral("1_3_2.png")});
+        for (const QString &frame : sequence2.mid(0, 5))
+            QVERIFY2(pixelsEqual(QDir(layout).filePath(frame), QDir(whole2).filePath(frame)), qPrintable(frame));
+        // The same inbetween as --timesheet makes under the sheet's name.
+        const QString named = dir.filePath(QStringLiteral("named"));
+        QCOMPARE(run(named, QStringLiteral("2"), {QStringLiteral("--timesheet"), jumpFile}).exitCode, 0);
+        const QStringList namedFiles = QDir(named).entryList({QStringLiteral("*.png")});
+        QCOMPARE(namedFiles.size(), 1);
+        QVERIFY(pixelsEqual(QDir(layout).filePath(QStringLiteral("extra/1_3_2.png")), QDir(named).filePath(namedFiles.front())));
+
+        // A ○ a quarter of the way from 1 to 2: in the ×4 sequence already
+        // (no extra/), beside the ×2 one as extra/1_2_1.png.
+        Timesheet marked;
+        marked.duration = 6;
+        Column &m = marked.addColumn();
+        const char *markedIds[] = {"1", "1", "1", "1", "2", "3"};
+        for (int i = 0; i < 6; ++i)
+            m.cells[size_t(i)] = Cell::ofDrawing(markedIds[i]);
+        m.cells[1].mark = CellMark::Tick1;
+        const QString markedFile = dir.filePath(QStringLiteral("marked.xdts"));
+        QVERIFY(writeXdts(markedFile.toStdString(), marked).ok());
+        const QString marked4 = dir.filePath(QStringLiteral("marked4"));
+        r = run(marked4, QStringLiteral("4"), {QStringLiteral("--with-timesheet"), markedFile});
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+        QCOMPARE(QDir(marked4).entryList(QDir::Files).size(), 10); // 9 frames and frames.json
+        QVERIFY(!QDir(marked4 + QStringLiteral("/extra")).exists());
+        const QString marked2 = dir.filePath(QStringLiteral("marked2"));
+        r = run(marked2, QStringLiteral("2"), {QStringLiteral("--with-timesheet"), markedFile});
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+        QCOMPARE(QDir(marked2).entryList(QDir::Files), sequence2);
+        QCOMPARE(QDir(marked2 + QStringLiteral("/extra")).entryList(QDir::Files), QStringList{QStringLiteral("1_2_1.png")});
+        QVERIFY(pixelsEqual(QDir(marked2).filePath(QStringLiteral("extra/1_2_1.png")), QDir(whole4).filePath(QStringLiteral("0002.png"))));
+
+        // One way of following a sheet at a time; a damaged sheet is named.
+        r = run(dir.filePath(QStringLiteral("both")), QStringLiteral("2"),
+                {QStringLiteral("--with-timesheet"), jumpFile, QStringLiteral("--timesheet"), jumpFile});
+        QCOMPARE(r.exitCode, 2);
+        QFile damaged(dir.filePath(QStringLiteral("damaged.xdts")));
+        QVERIFY(damaged.open(QIODevice::WriteOnly));
+        damaged.write("exchangeDigitalTimeSheet Save Data\n[");
+        damaged.close();
+        r = run(dir.filePath(QStringLiteral("none")), QStringLiteral("2"), {QStringLiteral("--with-timesheet"), damaged.fileName()});
+        QCOMPARE(r.exitCode, 3);
+        QVERIFY2(r.err.contains(QStringLiteral("damaged.xdts")), qPrintable(r.err));
+        QVERIFY(!QDir(dir.filePath(QStringLiteral("none"))).exists());
+    }
+
     void generateFollowsATimesheet()
     {
         QTemporaryDir dir;

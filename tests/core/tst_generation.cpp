@@ -123,6 +123,20 @@ private Q_SLOTS:
         QCOMPARE(sameNumbers.indexFor("b1"), 1);
     }
 
+    // Where a result folder keeps each inbetween: frames of the ×factor
+    // sequence are numbered from 0001 (drawing 1), four or two frames per
+    // pair; the rest goes to extra/, named by drawing numbers from 1.
+    void resultFilesOfInbetweens()
+    {
+        const std::filesystem::path r = "r";
+        QCOMPARE(resultFileFor(r, 4, 0, 1, 1).string(), std::string("r/0002.png"));  // 1→2 at ¼: frame 2
+        QCOMPARE(resultFileFor(r, 4, 2, 3, 2).string(), std::string("r/0011.png"));  // 3→4 at ½: 2·4 + 2 + 1
+        QCOMPARE(resultFileFor(r, 2, 3, 4, 2).string(), std::string("r/0008.png"));  // 4→5 at ½ on ×2: 3·2 + 1 + 1
+        QCOMPARE(resultFileFor(r, 2, 0, 1, 1).string(), std::string("r/extra/1_2_1.png")); // ×2 has no ¼
+        QCOMPARE(resultFileFor(r, 4, 0, 2, 2).string(), std::string("r/extra/1_3_2.png")); // a jump 1→3
+        QCOMPARE(resultFileFor(r, 4, 2, 1, 3, ".tif").string(), std::string("r/extra/3_2_3.tif")); // backwards
+    }
+
     // Which inbetweens a sheet asks for, worked out by hand from the
     // rules of resultTimesheet().
     void sheetAsksForItsInbetweens()

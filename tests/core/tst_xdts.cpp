@@ -4,6 +4,7 @@
 
 #include "timing/Xdts.h"
 
+#include <QDir>
 #include <QFile>
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -148,6 +149,25 @@ private Q_SLOTS:
         auto again = xdtsBytes(second);
         QVERIFY(again.ok());
         QCOMPARE(*again, *written);
+    }
+
+    // The sheet a cut folder carries: the first .xdts in natural order,
+    // whatever the extension's case; hidden files and folders are not sheets.
+    void timesheetOfACutFolder()
+    {
+        QTemporaryDir dir;
+        QVERIFY(dir.isValid());
+        const std::filesystem::path folder = dir.path().toStdString();
+        QVERIFY(findTimesheet(folder).empty());
+        for (const char *name : {"sheet10.xdts", "sheet2.XDTS", ".a.xdts", "a.txt", "0001.png"}) {
+            QFile f(QString::fromStdString((folder / name).string()));
+            QVERIFY(f.open(QIODevice::WriteOnly));
+        }
+        QVERIFY(QDir(dir.path()).mkdir(QStringLiteral("a.xdts")));
+        QCOMPARE(findTimesheet(folder).filename().string(), std::string("sheet2.XDTS"));
+        QVERIFY(QFile::remove(dir.filePath(QStringLiteral("sheet2.XDTS"))));
+        QCOMPARE(findTimesheet(folder).filename().string(), std::string("sheet10.xdts"));
+        QVERIFY(findTimesheet(folder / "missing").empty());
     }
 
     void roundTripOfABuiltSheet()

@@ -9,6 +9,7 @@
 #include "farm/FarmStatus.h"
 #include "farm/SlurmScript.h"
 #include "project/Project.h"
+#include "timing/Xdts.h"
 #include "training/TrainingSettings.h"
 
 #include <QDirIterator>
@@ -182,11 +183,26 @@ private Q_SLOTS:
     void manifestRejectsEscapingFolders()
     {
         FarmEpisode e;
-        e.cuts.push_back({1, QStringLiteral("a"), QStringLiteral("/x/a"), QStringLiteral("../elsewhere")});
+        e.cuts.push_back({1, QStringLiteral("a"), QStringLiteral("/x/a"), QStringLiteral("../elsewhere"), {}});
         QVERIFY(!episodeFromJson(episodeToJson(e), QStringLiteral("m")).ok());
         e.cuts[0].folder = QStringLiteral("0001-a");
         QVERIFY(episodeFromJson(episodeToJson(e), QStringLiteral("m")).ok());
-        e.cuts.push_back({1, QStringLiteral("b"), QStringLiteral("/x/b"), QStringLiteral("0002-b")});
+        // A timesheet travels as an absolute path, or not at all.
+        e.cuts[0].timesheet = QStringLiteral("/x/a/c001.xdts");
+        auto read = episodeFromJson(episodeToJson(e), QStringLiteral("m"));
+        QVERIFY(read.ok());
+        QCOMPARE(read->cuts[0].timesheet, QStringLiteral("/x/a/c001.xdts"));
+        e.cuts[0].timesheet = QStringLiteral("c001.xdts");
+        QVERIFY(!episodeFromJson(episodeToJson(e), QStringLiteral("m")).ok());
+        QJsonObject json = episodeToJson(e);
+        QJsonArray cuts = json.value(QStringLiteral("cuts")).toArray();
+        QJsonObject first = cuts[0].toObject();
+        first[QStringLiteral("timesheet")] = 12;
+        cuts[0] = first;
+        json[QStringLiteral("cuts")] = cuts;
+        QVERIFY(!episodeFromJson(json, QStringLiteral("m")).ok());
+        e.cuts[0].timesheet.clear();
+        e.cuts.push_back({1, QStringLiteral("b"), QStringLiteral("/x/b"), QStringLiteral("0002-b"), {}});
         QVERIFY(!episodeFromJson(episodeToJson(e), QStringLiteral("m")).ok()); // task 1 twice
     }
 
@@ -322,6 +338,54 @@ private Q_SLOTS:
         // A task number the episode does not have.
         r = run({QStringLiteral("farm"), QStringLiteral("run-task"), root, QStringLiteral("9")});
         QCOMPARE(r.exitCode, 3);
+    }
+
+    // A cut folder with an .xdts: the task generates the sequence and what
+    // the sheet needs beyond it where the window looks, and the project
+    // opens with that sheet. A damaged sheet stops the submission.
+    void runTaskFollowsTheCutsTimesheet()
+    {
+        const QString cut = path(QStringLiteral("cuts/sheeted カット"));
+        test::writeCut(cut.toStdString(), test::movingDisc(cv::Size(64, 64), 3, 4.0, 6));
+        Timesheet sheet; // 1 1 3 3: jumps from drawing 1 to 3
+        sheet.duration = 4;
+        Column &column = sheet.addColumn();
+        const char *ids[] = {"1", "1", "3", "3"};
+        for (int i = 0; i < 4; ++i)
+            column.cells[size_t(i)] = Cell::ofDrawing(ids[i]);
+        const QString sheetFile = QDir(cut).filePath(QStringLiteral("c001.xdts"));
+        QVERIFY(writeXdts(sheetFile.toStdString(), sheet).ok());
+
+        const QString root = path(QStringLiteral("episode sheet"));
+        Run r = run({QStringLiteral("farm"), QStringLiteral("submit"), cut, QStringLiteral("--out"), root, QStringLiteral("--factor"),
+                     QStringLiteral("2"), QStringLiteral("--iterations"), QStringLiteral("2"), QStringLiteral("--dry-run")});
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+        auto episode = readEpisode(root);
+        QVERIFY(episode.ok());
+        const QString canonicalSheet = QDir(QFileInfo(cut).canonicalFilePath()).filePath(QStringLiteral("c001.xdts"));
+        QCOMPARE(episode->cuts[0].timesheet, canonicalSheet);
+        const QString folder = QDir(root).filePath(episode->cuts[0].folder);
+        QCOMPARE(readJson(QDir(folder).filePath(farm::cutInfoFile())).value(QStringLiteral("timesheet")).toString(), canonicalSheet);
+
+        r = run({QStringLiteral("farm"), QStringLiteral("run-task"), root, QStringLiteral("1"), QStringLiteral("--threads"), QStringLiteral("1")});
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+        QCOMPARE(generatedFrameCount(folder), 5);
+        QVERIFY(QFileInfo::exists(QDir(folder).filePath(QStringLiteral("frames/extra/1_3_2.png"))));
+        auto project = loadProject(QDir(folder).filePath(farm::projectFile()).toStdString());
+        QVERIFY2(project.ok(), project.status().message.c_str());
+        QCOMPARE(QString::fromStdString(project->timesheetFile.string()), canonicalSheet);
+
+        const QString broken = path(QStringLiteral("cuts/broken sheet"));
+        test::writeCut(broken.toStdString(), test::movingDisc(cv::Size(64, 64), 3, 4.0, 6));
+        QFile damaged(QDir(broken).filePath(QStringLiteral("c002.xdts")));
+        QVERIFY(damaged.open(QIODevice::WriteOnly));
+        damaged.write("not a timesheet");
+        damaged.close();
+        r = run({QStringLiteral("farm"), QStringLiteral("submit"), broken, QStringLiteral("--out"), path(QStringLiteral("episode broken")),
+                 QStringLiteral("--dry-run")});
+        QCOMPARE(r.exitCode, 3);
+        QVERIFY2(r.err.contains(QStringLiteral("c002.xdts")), qPrintable(r.err));
+        QVERIFY(!QFileInfo::exists(farm::manifestPath(path(QStringLiteral("episode broken")))));
     }
 
     void stoppedTaskResumesFromItsCheckpoint()
