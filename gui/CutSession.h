@@ -83,6 +83,7 @@ public:
     int availableGeneratedCount() const { return int(m_available.size()); }
     // Drawing index of a drawing id ("3" → 2), −1 when the cut has none.
     int indexForId(const std::string &id) const;
+    const DrawingIds &ids() const { return m_ids; }
     std::string idForIndex(int index) const;
 
     // A function of values that loads any key (for the frame cache).

@@ -114,29 +114,17 @@ OnionSkinOptions onionFromJson(const QJsonObject &j, OnionSkinOptions o)
     return o;
 }
 
-// Reads the timing for a freshly loaded cut: the project's, else the
-// folder's .xdts, else ones.
+// Reads the timing for a freshly loaded cut (openingTiming()), else ones.
 void chooseTiming(LoadedCut &out, const std::optional<Project> &project)
 {
     CutSession &s = out.session;
-    QString xdts;
-    if (project && !project->timesheetFile.empty())
-        xdts = QString::fromStdString(project->timesheetFile.string());
-    else if (!(project && project->timesheet))
-        xdts = QString::fromStdString(findTimesheet(s.folder().toStdString()).string());
-    if (!xdts.isEmpty()) {
-        auto sheet = readXdts(xdts.toStdString());
-        if (sheet.ok()) {
-            s.setSheet(std::move(*sheet), xdts);
-            return;
-        }
-        out.notes << QString::fromStdString(sheet.status().message);
-    }
-    if (project && project->timesheet) {
-        s.setSheet(*project->timesheet);
-        return;
-    }
-    s.setRhythm(1);
+    OpeningTiming timing = openingTiming(project ? &*project : nullptr, s.folder().toStdString());
+    for (const std::string &note : timing.notes)
+        out.notes << QString::fromStdString(note);
+    if (timing.sheet)
+        s.setSheet(std::move(*timing.sheet), QString::fromStdString(timing.xdts.string()));
+    else
+        s.setRhythm(1);
 }
 
 LoadedCut loadCutJob(const QString &folder, const QStringList &files, bool isSample, const QString &projectFile)
@@ -1619,45 +1607,11 @@ bool MainWindow::startExport(const ExportChoice &choice)
     ExportJob job;
     job.writeImages = choice.kind != ExportChoice::Kind::XdtsOnly;
     if (job.writeImages) {
-        const cv::Size size = m_session.cut()->size();
-        const cv::Mat white(size, CV_32FC3, cv::Scalar::all(1.0));
-        auto frameFor = [&](const Cell &cell, int frame, ExportFrame *out) -> QString {
-            const QString key = m_session.keyForCell(cell);
-            if (key.isEmpty()) {
-                *out = ExportFrame::fromImage(white, false);
-                return {};
-            }
-            if (key.startsWith(QLatin1String("missing:")))
-                return tr("Frame %1 shows drawing %2, which is not in the cut folder").arg(frame + 1).arg(fromStd(cell.drawing));
-            if (!m_session.isGeneratedKey(key)) {
-                *out = ExportFrame::fromImage(m_session.cut()->drawings[size_t(key.mid(2).toInt())], false);
-                return {};
-            }
-            if (!m_session.isAvailable(key))
-                return tr("Frame %1 (%2) is not generated yet: generate ×%3 first, or leave the generated inbetweens out")
-                    .arg(frame + 1).arg(fromStd(cell.drawing)).arg(m_session.factor());
-            *out = ExportFrame::fromFile(m_session.fileForKey(key).toStdString(), true);
-            return {};
-        };
-        if (choice.followTiming) {
-            for (int f = 0; f < sheet.duration; ++f) {
-                ExportFrame frame;
-                const QString error = frameFor(column.at(f), f, &frame);
-                if (!error.isEmpty())
-                    return fail(error);
-                job.frames.push_back(std::move(frame));
-            }
-        } else {
-            for (const Exposure &e : column.exposures()) {
-                if (e.cell.isEmpty())
-                    continue;
-                ExportFrame frame;
-                const QString error = frameFor(e.cell, e.first, &frame);
-                if (!error.isEmpty())
-                    return fail(error);
-                job.frames.push_back(std::move(frame));
-            }
-        }
+        auto frames = framesOfSheetColumn(*m_session.cut(), m_session.ids(), column, sheet.duration,
+                                          m_session.generatedFolder().toStdString(), m_session.factor(), choice.followTiming);
+        if (!frames.ok())
+            return fail(QString::fromStdString(frames.status().message));
+        job.frames = std::move(*frames);
         ExportSettings &st = job.settings;
         switch (choice.kind) {
         case ExportChoice::Kind::PngSequence: st.format = ExportFormat::ImageSequence; st.extension = ".png"; break;

@@ -704,10 +704,6 @@ Run &apos;inbetween farm COMMAND --help&apos; for the options of a command.</sou
         <translation>--checkpoint-minutes には %1 分（1 秒）以上の数値を指定してください</translation>
     </message>
     <message>
-        <source>Folder written by &apos;inbetween generate&apos; (with frames.json).</source>
-        <translation>「inbetween generate」で書き出したフォルダー（frames.json があるもの）。</translation>
-    </message>
-    <message>
         <source>Folder for an image sequence; the file for apng or mp4.</source>
         <translation>連番画像なら書き出すフォルダー、apng と mp4 なら書き出すファイル。</translation>
     </message>
@@ -754,10 +750,6 @@ Run &apos;inbetween farm COMMAND --help&apos; for the options of a command.</sou
     <message>
         <source>Export a generated result as images, a preview and a timesheet.</source>
         <translation>生成した結果を画像、プレビュー、タイムシートとして書き出します。</translation>
-    </message>
-    <message>
-        <source>export needs exactly one RESULT folder</source>
-        <translation>export には RESULT フォルダーを 1 つだけ指定してください</translation>
     </message>
     <message>
         <source>export needs --out DEST</source>
@@ -934,6 +926,40 @@ Run &apos;inbetween COMMAND --help&apos; for the options of a command.</source>
         <translation>
             <numerusform>%1 フレーム、frames.json と、タイムシート %2 のための %n 枚の中割りを %3 に書き出しました</numerusform>
         </translation>
+    </message>
+    <message>
+        <source>%1: nothing has been generated for this cut yet</source>
+        <translation>%1: このカットはまだ何も生成されていません</translation>
+    </message>
+    <message numerus="yes">
+        <source>--column %1: the timesheet of %2 has %n column(s)</source>
+        <translation>
+            <numerusform>--column %1: %2 のタイムシートの列は %n 列です</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Folder written by &apos;inbetween generate&apos; (with frames.json), or a cut&apos;s project file (.ibproj) to export as its timesheet times it.</source>
+        <translation>「inbetween generate」が書き出したフォルダー（frames.json 付き）、またはタイムシートどおりに書き出すカットのプロジェクトファイル（.ibproj）。</translation>
+    </message>
+    <message>
+        <source>With a project: one file per drawing where it starts, instead of one per frame (holds repeated).</source>
+        <translation>プロジェクトの場合：1 フレームに 1 ファイル（止めは繰り返し）ではなく、絵ごとに 1 ファイル（絵が始まる位置）。</translation>
+    </message>
+    <message>
+        <source>With a project: the timesheet column to export, counted from 1 (default 1).</source>
+        <translation>プロジェクトの場合：書き出すタイムシートの列（1 から数える。既定は 1）。</translation>
+    </message>
+    <message>
+        <source>export needs exactly one RESULT folder or project file</source>
+        <translation>export には RESULT のフォルダーかプロジェクトファイルがちょうど 1 つ必要です</translation>
+    </message>
+    <message>
+        <source>--per-drawing and --column need a project file (.ibproj) as RESULT</source>
+        <translation>--per-drawing と --column には RESULT としてプロジェクトファイル（.ibproj）が必要です</translation>
+    </message>
+    <message>
+        <source>--column needs a whole number</source>
+        <translation>--column には整数が必要です</translation>
     </message>
 </context>
 <context>
@@ -1132,6 +1158,14 @@ Run &apos;inbetween COMMAND --help&apos; for the options of a command.</source>
     <message>
         <source>Unknown export format.</source>
         <translation>不明な書き出し形式です。</translation>
+    </message>
+    <message>
+        <source>Frame %1 shows drawing %2, which is not in the cut folder</source>
+        <translation>フレーム %1 の絵 %2 がカットのフォルダーにありません</translation>
+    </message>
+    <message>
+        <source>Frame %1 (%2) is not generated yet: generate ×%3 first, or leave the generated inbetweens out</source>
+        <translation>フレーム %1（%2）はまだ生成されていません。先に ×%3 で生成するか、生成した中割りを含めずに書き出してください</translation>
     </message>
 </context>
 <context>
@@ -2420,14 +2454,6 @@ Run &apos;inbetween COMMAND --help&apos; for the options of a command.</source>
     <message>
         <source>The timesheet has no columns</source>
         <translation>タイムシートに列がありません</translation>
-    </message>
-    <message>
-        <source>Frame %1 shows drawing %2, which is not in the cut folder</source>
-        <translation>フレーム %1 の絵 %2 がカットのフォルダーにありません</translation>
-    </message>
-    <message>
-        <source>Frame %1 (%2) is not generated yet: generate ×%3 first, or leave the generated inbetweens out</source>
-        <translation>フレーム %1（%2）はまだ生成されていません。先に ×%3 で生成するか、生成した中割りを含めずに書き出してください</translation>
     </message>
     <message>
         <source>Exporting…</source>

@@ -1,17 +1,21 @@
-// `inbetween export`: a folder written by `inbetween generate` becomes what
-// the next department takes: a numbered PNG or 16-bit TIFF sequence, an
-// animated PNG or MP4 preview, and the result's XDTS timesheet.
+// `inbetween export`: a folder written by `inbetween generate`, or a cut's
+// project file (from the window or the farm), becomes what the next
+// department takes: a numbered PNG or 16-bit TIFF sequence, an animated PNG
+// or MP4 preview, and the result's XDTS timesheet.
 
 #include "cli/Commands.h"
 #include "cli/CommandSupport.h"
 #include "export/Export.h"
 #include "generation/Generation.h"
+#include "io/Cut.h"
 #include "net/Device.h"
+#include "project/Project.h"
 #include "timing/Timesheet.h"
 #include "timing/Xdts.h"
 #include "util/Text.h"
 
 #include <QCoreApplication>
+#include <QFileInfo>
 #include <QRegularExpression>
 
 #include <cmath>
@@ -49,12 +53,51 @@ Timesheet sheetOf(const GeneratedSequence &sequence, double fps)
     return sheet;
 }
 
+// What a project exports: its result's timing (the window's rule, see
+// openingTiming()) and the frames one column of it shows.
+struct ProjectExport {
+    Timesheet sheet;
+    std::vector<ExportFrame> frames;
+};
+
+Result<ProjectExport> exportOfProject(const std::filesystem::path &file, int columnNumber, bool perFrame)
+{
+    auto loaded = loadWithFallback(file);
+    if (!loaded.ok())
+        return loaded.status();
+    if (loaded->fromBackup)
+        printError(QString::fromStdString(loaded->notice));
+    const Project &project = loaded->project;
+    if (project.generatedFolder.empty())
+        return Status::badInput(toStd(ExportCommandText::tr("%1: nothing has been generated for this cut yet").arg(displayPath(file))));
+    auto cut = loadCut(project.cutFolder);
+    if (!cut.ok())
+        return cut.status();
+    // A batch export must not fall back to other timing unseen, as the
+    // window may (with a note): a sheet it cannot read stops it.
+    OpeningTiming timing = openingTiming(&project, project.cutFolder);
+    if (!timing.notes.empty())
+        return Status::badInput(timing.notes.front());
+    const Timesheet sheet = timing.sheet ? *timing.sheet : Timesheet::onRhythm(cut->count(), 1);
+    auto result = resultTimesheet(sheet, project.generatedFactor);
+    if (!result.ok())
+        return Status::badInput(toStd(ExportCommandText::tr("%1: %2").arg(displayPath(file), QString::fromStdString(result.status().message))));
+    if (columnNumber < 1 || columnNumber > int(result->columns.size()))
+        return Status::usage(toStd(ExportCommandText::tr("--column %1: the timesheet of %2 has %n column(s)", "", int(result->columns.size()))
+                                       .arg(columnNumber).arg(displayPath(file))));
+    auto frames = framesOfSheetColumn(*cut, DrawingIds(cut->files), result->columns[size_t(columnNumber - 1)], result->duration,
+                                      project.generatedFolder, project.generatedFactor, perFrame);
+    if (!frames.ok())
+        return Status::badInput(toStd(ExportCommandText::tr("%1: %2").arg(displayPath(file), QString::fromStdString(frames.status().message))));
+    return ProjectExport{std::move(*result), std::move(*frames)};
+}
+
 } // namespace
 
 int runExport(const QStringList &arguments)
 {
     QCommandLineParser parser;
-    parser.addPositionalArgument(QStringLiteral("RESULT"), ExportCommandText::tr("Folder written by 'inbetween generate' (with frames.json)."));
+    parser.addPositionalArgument(QStringLiteral("RESULT"), ExportCommandText::tr("Folder written by 'inbetween generate' (with frames.json), or a cut's project file (.ibproj) to export as its timesheet times it."));
     const QCommandLineOption out(QStringLiteral("out"), ExportCommandText::tr("Folder for an image sequence; the file for apng or mp4."), QStringLiteral("DEST"));
     const QCommandLineOption format(QStringLiteral("format"), ExportCommandText::tr("png, tif (16 bit), apng or mp4; default png."), QStringLiteral("F"), QStringLiteral("png"));
     const QCommandLineOption prefix(QStringLiteral("prefix"), ExportCommandText::tr("Image sequence file names: PREFIX_0001.png ... (default frame)."), QStringLiteral("PREFIX"), QStringLiteral("frame"));
@@ -67,11 +110,13 @@ int runExport(const QStringList &arguments)
     const QCommandLineOption noXdts(QStringLiteral("no-xdts"), ExportCommandText::tr("Do not write a timesheet."));
     const QCommandLineOption threads(QStringLiteral("threads"), ExportCommandText::tr("Threads for encoding images (default: physical cores)."), QStringLiteral("N"), QStringLiteral("0"));
     const QCommandLineOption progress(QStringLiteral("progress"), ExportCommandText::tr("auto, bar, lines, json or none."), QStringLiteral("STYLE"), QStringLiteral("auto"));
-    parser.addOptions({out, format, prefix, numbering, frames, inbetweensOnly, fps, scale, xdts, noXdts, threads, progress});
+    const QCommandLineOption perDrawing(QStringLiteral("per-drawing"), ExportCommandText::tr("With a project: one file per drawing where it starts, instead of one per frame (holds repeated)."));
+    const QCommandLineOption column(QStringLiteral("column"), ExportCommandText::tr("With a project: the timesheet column to export, counted from 1 (default 1)."), QStringLiteral("N"), QStringLiteral("1"));
+    parser.addOptions({out, format, prefix, numbering, frames, inbetweensOnly, fps, scale, xdts, noXdts, perDrawing, column, threads, progress});
     if (auto code = parseOrExit(parser, arguments, ExportCommandText::tr("Export a generated result as images, a preview and a timesheet.")))
         return *code;
     if (parser.positionalArguments().size() != 1)
-        return usageError(ExportCommandText::tr("export needs exactly one RESULT folder"));
+        return usageError(ExportCommandText::tr("export needs exactly one RESULT folder or project file"));
     if (!parser.isSet(out))
         return usageError(ExportCommandText::tr("export needs --out DEST"));
     if (parser.isSet(xdts) && parser.isSet(noXdts))
@@ -119,13 +164,35 @@ int runExport(const QStringList &arguments)
         return usageError(ExportCommandText::tr("--threads needs a whole number"));
     configureThreads(threadCount);
 
-    auto sequence = readGeneratedSequence(parser.positionalArguments().front().toStdString());
-    if (!sequence.ok())
-        return report(sequence.status());
+    const QString resultArgument = parser.positionalArguments().front();
+    const bool fromProject = QFileInfo(resultArgument).isFile();
+    if (!fromProject && (parser.isSet(perDrawing) || parser.isSet(column)))
+        return usageError(ExportCommandText::tr("--per-drawing and --column need a project file (.ibproj) as RESULT"));
     std::vector<ExportFrame> exportFrameList;
-    exportFrameList.reserve(sequence->frames.size());
-    for (const GeneratedFrame &frame : sequence->frames)
-        exportFrameList.push_back(ExportFrame::fromFile(frame.file, frame.planned.generated()));
+    Timesheet sheet;
+    if (fromProject) {
+        const int columnNumber = parser.value(column).toInt(&ok);
+        if (!ok)
+            return usageError(ExportCommandText::tr("--column needs a whole number"));
+        auto project = exportOfProject(resultArgument.toStdString(), columnNumber, !parser.isSet(perDrawing));
+        if (!project.ok())
+            return report(project.status());
+        exportFrameList = std::move(project->frames);
+        sheet = std::move(project->sheet);
+        // The sheet's own rate unless --fps says otherwise.
+        if (parser.isSet(fps))
+            sheet.fps = int(std::lround(settings.fps));
+        else if (sheet.fps > 0)
+            settings.fps = sheet.fps;
+    } else {
+        auto sequence = readGeneratedSequence(resultArgument.toStdString());
+        if (!sequence.ok())
+            return report(sequence.status());
+        exportFrameList.reserve(sequence->frames.size());
+        for (const GeneratedFrame &frame : sequence->frames)
+            exportFrameList.push_back(ExportFrame::fromFile(frame.file, frame.planned.generated()));
+        sheet = sheetOf(*sequence, settings.fps);
+    }
 
     std::filesystem::path xdtsPath;
     if (parser.isSet(xdts))
@@ -134,7 +201,6 @@ int runExport(const QStringList &arguments)
         xdtsPath = settings.format == ExportFormat::ImageSequence
             ? settings.destination / (settings.prefix.empty() ? std::string("frames.xdts") : settings.prefix + ".xdts")
             : std::filesystem::path(settings.destination).replace_extension(".xdts");
-    const Timesheet sheet = sheetOf(*sequence, settings.fps);
 
     TerminalProgress bar(*style);
     ExportCallbacks callbacks;

@@ -1,4 +1,5 @@
 #include "export/Export.h"
+#include "generation/SheetGeneration.h"
 #include "io/AtomicFile.h"
 #include "io/ImageIo.h"
 #include "util/Text.h"
@@ -659,6 +660,57 @@ std::vector<ExportFrame> framesFromGeneratedFolder(const std::filesystem::path &
     for (size_t i = 0; i < plan.size(); ++i)
         out.push_back(ExportFrame::fromFile(folder / frameFileName(int(i), extension), plan[i].generated()));
     return out;
+}
+
+Result<std::vector<ExportFrame>> framesOfSheetColumn(const Cut &cut, const DrawingIds &ids, const Column &column, int duration,
+                                                     const std::filesystem::path &resultFolder, int factor, bool perFrame)
+{
+    const cv::Mat white(cut.size(), CV_32FC3, cv::Scalar::all(1.0));
+    auto frameFor = [&](const Cell &cell, int frame) -> Result<ExportFrame> {
+        if (cell.isEmpty())
+            return ExportFrame::fromImage(white, false);
+        const auto missing = [&] {
+            return Status::badInput(toStd(ExportText::tr("Frame %1 shows drawing %2, which is not in the cut folder")
+                                              .arg(frame + 1).arg(QString::fromStdString(cell.drawing))));
+        };
+        if (!cell.isGenerated()) {
+            const int index = ids.indexFor(cell.drawing);
+            if (index < 0 || index >= cut.count())
+                return missing();
+            return ExportFrame::fromImage(cut.drawings[size_t(index)], false);
+        }
+        const int from = ids.indexFor(cell.from);
+        const int to = ids.indexFor(cell.to);
+        if (from < 0 || to < 0)
+            return missing();
+        std::filesystem::path file;
+        if (!resultFolder.empty())
+            file = resultFileFor(resultFolder, factor, from, to, quarterOf(cell.fraction));
+        std::error_code ec;
+        if (file.empty() || !std::filesystem::is_regular_file(file, ec))
+            return Status::badInput(toStd(ExportText::tr("Frame %1 (%2) is not generated yet: generate ×%3 first, or leave the generated inbetweens out")
+                                              .arg(frame + 1).arg(QString::fromStdString(cell.drawing)).arg(factor)));
+        return ExportFrame::fromFile(file, true);
+    };
+    std::vector<ExportFrame> frames;
+    if (perFrame) {
+        for (int f = 0; f < duration; ++f) {
+            auto frame = frameFor(column.at(f), f);
+            if (!frame.ok())
+                return frame.status();
+            frames.push_back(std::move(*frame));
+        }
+        return frames;
+    }
+    for (const Exposure &e : column.exposures()) {
+        if (e.cell.isEmpty())
+            continue;
+        auto frame = frameFor(e.cell, e.first);
+        if (!frame.ok())
+            return frame.status();
+        frames.push_back(std::move(*frame));
+    }
+    return frames;
 }
 
 std::string sequenceFileName(const std::string &prefix, int number, int digits, const std::string &extension)

@@ -20,6 +20,9 @@
 // (The XDTS timesheet of the result is written by core/timing.)
 
 #include "generation/Generation.h"
+#include "io/Cut.h"
+#include "timing/DrawingIds.h"
+#include "timing/Timesheet.h"
 #include "util/CancelToken.h"
 #include "util/Status.h"
 
@@ -47,6 +50,16 @@ struct ExportFrame {
 std::vector<ExportFrame> framesFromGeneratedFolder(const std::filesystem::path &folder,
                                                    const std::vector<PlannedFrame> &plan,
                                                    const std::string &extension = ".png");
+
+// The frames one column of a timesheet shows, for export: the cut's own
+// drawings, inbetweens from a result folder kept as resultFileFor()
+// (generation/SheetGeneration.h) keeps them, paper white for an empty cell.
+// perFrame: one frame per frame of the sheet (holds repeated); otherwise
+// one per exposure, each drawing once where it starts, empty cells left
+// out. Fails, naming the frame and the drawing, where a cell names a
+// drawing the cut lacks or an inbetween whose file is not there yet.
+Result<std::vector<ExportFrame>> framesOfSheetColumn(const Cut &cut, const DrawingIds &ids, const Column &column, int duration,
+                                                     const std::filesystem::path &resultFolder, int factor, bool perFrame);
 
 enum class ExportFormat {
     ImageSequence,  // <prefix>_0001.png ... in a folder

@@ -143,6 +143,28 @@ std::optional<TrainingSettings> Project::trainingSettings(std::string *error) co
     return TrainingSettings::fromJson(training, error);
 }
 
+OpeningTiming openingTiming(const Project *project, const std::filesystem::path &cutFolder)
+{
+    OpeningTiming timing;
+    std::filesystem::path xdts;
+    if (project && !project->timesheetFile.empty())
+        xdts = project->timesheetFile;
+    else if (!(project && project->timesheet))
+        xdts = findTimesheet(cutFolder);
+    if (!xdts.empty()) {
+        auto sheet = readXdts(xdts);
+        if (sheet.ok()) {
+            timing.sheet = std::move(*sheet);
+            timing.xdts = xdts;
+            return timing;
+        }
+        timing.notes.push_back(sheet.status().message);
+    }
+    if (project && project->timesheet)
+        timing.sheet = *project->timesheet;
+    return timing;
+}
+
 std::filesystem::path projectBackupPath(const std::filesystem::path &projectFile)
 {
     std::filesystem::path backup = projectFile;

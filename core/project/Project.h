@@ -25,6 +25,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace ib {
 
@@ -55,6 +56,19 @@ struct Project {
     // Nothing when `training` is empty or invalid (then *error says why).
     std::optional<TrainingSettings> trainingSettings(std::string *error = nullptr) const;
 };
+
+// The timing a cut opens with, the window's rule: the project's timesheet
+// file, else its embedded sheet, else the cut folder's own .xdts
+// (findTimesheet(), timing/Xdts.h); none when there is none of these (the
+// window then puts the cut on ones). A timesheet file that cannot be read
+// is named in `notes` and passed over. `project` may be null (a cut opened
+// without one).
+struct OpeningTiming {
+    std::optional<Timesheet> sheet;
+    std::filesystem::path xdts;     // the file `sheet` was read from; empty for the embedded sheet
+    std::vector<std::string> notes; // each timesheet file that could not be read, and why
+};
+OpeningTiming openingTiming(const Project *project, const std::filesystem::path &cutFolder);
 
 // `name.ibproj` → `name.ibproj.bak`.
 std::filesystem::path projectBackupPath(const std::filesystem::path &projectFile);

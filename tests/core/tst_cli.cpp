@@ -1,6 +1,7 @@
 // The `inbetween` command end to end: exit codes, train → generate → export files.
 #include "TestSupport.h"
 #include "io/ImageIo.h"
+#include "project/Project.h"
 #include "timing/Xdts.h"
 
 #include <QJsonDocument>
@@ -373,6 +374,94 @@ private Q_SLOTS:
             QVERIFY2(r.exitCode == 2, qPrintable(bad.join(QLatin1Char(' ')) + QStringLiteral(": ") + r.err));
             QVERIFY(!QFileInfo::exists(unused));
         }
+    }
+
+    // A project exports as its timesheet times it: the result's sheet, one
+    // file per frame (or per drawing), inbetweens from where the window and
+    // the farm keep them.
+    void exportFollowsAProjectsTimesheet()
+    {
+        QTemporaryDir dir;
+        const QString cut = dir.filePath(QStringLiteral("cut"));
+        test::writeCut(cut.toStdString(), test::movingDisc({48, 40}, 3, 4, 5));
+        Timesheet jump; // 1 1 3 3; at ×2 the result is 1 1 1b 3 3
+        jump.duration = 4;
+        Column &column = jump.addColumn();
+        const char *ids[] = {"1", "1", "3", "3"};
+        for (int i = 0; i < 4; ++i)
+            column.cells[size_t(i)] = Cell::ofDrawing(ids[i]);
+        const QString sheetFile = QDir(cut).filePath(QStringLiteral("c001.xdts"));
+        QVERIFY(writeXdts(sheetFile.toStdString(), jump).ok());
+        const QString result = dir.filePath(QStringLiteral("result"));
+        auto r = test::runCli({QStringLiteral("generate"), cut, QStringLiteral("--motion-only"), QStringLiteral("--out"), result,
+                               QStringLiteral("--factor"), QStringLiteral("2"), QStringLiteral("--with-timesheet"), sheetFile,
+                               QStringLiteral("--progress"), QStringLiteral("none")});
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+        Project project;
+        project.cutFolder = cut.toStdString();
+        project.timesheetFile = sheetFile.toStdString();
+        project.generatedFolder = result.toStdString();
+        project.generatedFactor = 2;
+        const QString projectFile = dir.filePath(QStringLiteral("cut.ibproj"));
+        QVERIFY(saveProject(project, projectFile.toStdString()).ok());
+
+        const auto gray = [](const QString &file) { return cv::imread(file.toStdString(), cv::IMREAD_GRAYSCALE); };
+        const auto same = [&](const QString &a, const QString &b) {
+            const cv::Mat x = gray(a), y = gray(b);
+            return !x.empty() && x.size() == y.size() && cv::norm(x, y, cv::NORM_INF) <= 1;
+        };
+        const QString perFrame = dir.filePath(QStringLiteral("per-frame"));
+        r = test::runCli({QStringLiteral("export"), projectFile, QStringLiteral("--out"), perFrame, QStringLiteral("--progress"), QStringLiteral("none")});
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+        QCOMPARE(QDir(perFrame).entryList({QStringLiteral("*.png")}).size(), 5);
+        const QString frame = perFrame + QStringLiteral("/frame_%1.png");
+        QVERIFY(same(frame.arg(QStringLiteral("0001")), cut + QStringLiteral("/0001.png")));
+        QVERIFY(same(frame.arg(QStringLiteral("0002")), cut + QStringLiteral("/0001.png")));
+        QVERIFY(same(frame.arg(QStringLiteral("0003")), result + QStringLiteral("/extra/1_3_2.png")));
+        QVERIFY(same(frame.arg(QStringLiteral("0004")), cut + QStringLiteral("/0003.png")));
+        QVERIFY(same(frame.arg(QStringLiteral("0005")), cut + QStringLiteral("/0003.png")));
+        auto written = readXdts(QDir(perFrame).filePath(QStringLiteral("frame.xdts")).toStdString());
+        QVERIFY2(written.ok(), written.status().message.c_str());
+        std::vector<std::string> cells;
+        for (const Cell &cell : written->columns.at(0).cells)
+            cells.push_back(cell.drawing);
+        QCOMPARE(cells, (std::vector<std::string>{"1", "1", "1b", "3", "3"}));
+
+        const QString perDrawing = dir.filePath(QStringLiteral("per-drawing"));
+        r = test::runCli({QStringLiteral("export"), projectFile, QStringLiteral("--out"), perDrawing, QStringLiteral("--per-drawing"),
+                          QStringLiteral("--progress"), QStringLiteral("none")});
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+        QCOMPARE(QDir(perDrawing).entryList({QStringLiteral("*.png")}).size(), 3);
+        QVERIFY(same(perDrawing + QStringLiteral("/frame_0002.png"), result + QStringLiteral("/extra/1_3_2.png")));
+        QVERIFY(same(perDrawing + QStringLiteral("/frame_0003.png"), cut + QStringLiteral("/0003.png")));
+
+        // A column the sheet lacks; --per-drawing without a project.
+        r = test::runCli({QStringLiteral("export"), projectFile, QStringLiteral("--out"), dir.filePath(QStringLiteral("x")),
+                          QStringLiteral("--column"), QStringLiteral("2")});
+        QCOMPARE(r.exitCode, 2);
+        r = test::runCli({QStringLiteral("export"), result, QStringLiteral("--out"), dir.filePath(QStringLiteral("x")), QStringLiteral("--per-drawing")});
+        QCOMPARE(r.exitCode, 2);
+        // An inbetween the sheet shows and nobody made is named, and nothing is written.
+        QVERIFY(QFile::remove(result + QStringLiteral("/extra/1_3_2.png")));
+        const QString incomplete = dir.filePath(QStringLiteral("incomplete"));
+        r = test::runCli({QStringLiteral("export"), projectFile, QStringLiteral("--out"), incomplete});
+        QCOMPARE(r.exitCode, 3);
+        QVERIFY2(r.err.contains(QStringLiteral("Frame 3 (1b)")), qPrintable(r.err));
+        QVERIFY(!QDir(incomplete).exists());
+        // A sheet that cannot be read stops the export instead of other timing.
+        QFile damaged(sheetFile);
+        QVERIFY(damaged.open(QIODevice::WriteOnly | QIODevice::Truncate));
+        damaged.write("exchangeDigitalTimeSheet Save Data\n{");
+        damaged.close();
+        r = test::runCli({QStringLiteral("export"), projectFile, QStringLiteral("--out"), incomplete});
+        QCOMPARE(r.exitCode, 3);
+        QVERIFY2(r.err.contains(QStringLiteral("c001.xdts")), qPrintable(r.err));
+        // Nothing generated yet.
+        project.generatedFolder.clear();
+        QVERIFY(saveProject(project, projectFile.toStdString()).ok());
+        r = test::runCli({QStringLiteral("export"), projectFile, QStringLiteral("--out"), incomplete});
+        QCOMPARE(r.exitCode, 3);
+        QVERIFY2(r.err.contains(QStringLiteral("nothing has been generated")), qPrintable(r.err));
     }
 
     void exportRefusesIncompleteOrDamagedResults()

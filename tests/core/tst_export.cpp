@@ -142,6 +142,52 @@ private Q_SLOTS:
         QCOMPARE(QString::fromStdString(sequenceFileName("a", 12345, 4, ".png")), QStringLiteral("a_12345.png"));
     }
 
+    // The frames a sheet column shows: per frame, holds repeated and empty
+    // cells paper white; per drawing, each exposure once and empty cells
+    // left out; inbetweens from the result folder's layout.
+    void framesOfATimesheetColumn()
+    {
+        QTemporaryDir dir;
+        Cut cut;
+        cut.files = {"A0001.png", "A0002.png"};
+        cut.drawings = {cv::Mat(4, 6, CV_32FC3, cv::Scalar::all(0.2)), cv::Mat(4, 6, CV_32FC3, cv::Scalar::all(0.6))};
+        const DrawingIds ids(cut.files);
+        const std::filesystem::path result = dir.path().toStdString();
+        Column column;
+        column.cells = {Cell::ofDrawing("1"), Cell{}, Cell::ofDrawing("2"), Cell::ofDrawing("2"), Cell::ofDrawing("1b")};
+        column.cells[4].from = "1";
+        column.cells[4].to = "2";
+        column.cells[4].fraction = 0.5;
+        // Not generated yet: the message names the frame and the cell.
+        auto frames = framesOfSheetColumn(cut, ids, column, 5, result, 4, true);
+        QVERIFY(!frames.ok());
+        QVERIFY2(frames.status().message.find("Frame 5 (1b)") != std::string::npos, frames.status().message.c_str());
+        // ×4 keeps 1→2 at ½ as the sequence's frame 3.
+        QVERIFY(saveDrawing(result / "0003.png", cut.drawings[0]).ok());
+        frames = framesOfSheetColumn(cut, ids, column, 5, result, 4, true);
+        QVERIFY2(frames.ok(), frames.status().message.c_str());
+        QCOMPARE(int(frames->size()), 5);
+        QCOMPARE((*frames)[0].image.at<cv::Vec3f>(0, 0)[0], 0.2f);
+        QCOMPARE((*frames)[1].image.at<cv::Vec3f>(0, 0)[0], 1.0f); // empty cell: paper
+        QCOMPARE((*frames)[2].image.at<cv::Vec3f>(0, 0)[0], 0.6f);
+        QCOMPARE((*frames)[3].image.at<cv::Vec3f>(0, 0)[0], 0.6f);
+        QVERIFY(!(*frames)[3].generated);
+        QCOMPARE((*frames)[4].path, result / "0003.png");
+        QVERIFY((*frames)[4].generated);
+        frames = framesOfSheetColumn(cut, ids, column, 5, result, 4, false);
+        QVERIFY(frames.ok());
+        QCOMPARE(int(frames->size()), 3); // 1, 2, 1b
+        QCOMPARE((*frames)[1].image.at<cv::Vec3f>(0, 0)[0], 0.6f);
+        QCOMPARE((*frames)[2].path, result / "0003.png");
+        // At ×2 the same inbetween is the sequence's frame 2.
+        frames = framesOfSheetColumn(cut, ids, column, 5, result, 2, true);
+        QVERIFY(!frames.ok());
+        column.cells[2] = Cell::ofDrawing("7");
+        frames = framesOfSheetColumn(cut, ids, column, 5, result, 4, true);
+        QVERIFY(!frames.ok());
+        QVERIFY2(frames.status().message.find("Frame 3 shows drawing 7") != std::string::npos, frames.status().message.c_str());
+    }
+
     void sequenceWithAndWithoutOriginals()
     {
         QTemporaryDir tmp;
