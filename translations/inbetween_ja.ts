@@ -1164,8 +1164,12 @@ Run &apos;inbetween COMMAND --help&apos; for the options of a command.</source>
         <translation>フレーム %1 の絵 %2 がカットのフォルダーにありません</translation>
     </message>
     <message>
-        <source>Frame %1 (%2) is not generated yet: generate ×%3 first, or leave the generated inbetweens out</source>
-        <translation>フレーム %1（%2）はまだ生成されていません。先に ×%3 で生成するか、生成した中割りを含めずに書き出してください</translation>
+        <source>Frame %1 (%2) is not generated yet (%3 is missing): generate ×%4 first</source>
+        <translation>フレーム %1（%2）はまだ生成されていません（%3 がありません）。先に ×%4 で生成してください</translation>
+    </message>
+    <message>
+        <source>no result folder</source>
+        <translation>結果フォルダーなし</translation>
     </message>
 </context>
 <context>

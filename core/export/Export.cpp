@@ -688,8 +688,11 @@ Result<std::vector<ExportFrame>> framesOfSheetColumn(const Cut &cut, const Drawi
             file = resultFileFor(resultFolder, factor, from, to, quarterOf(cell.fraction));
         std::error_code ec;
         if (file.empty() || !std::filesystem::is_regular_file(file, ec))
-            return Status::badInput(toStd(ExportText::tr("Frame %1 (%2) is not generated yet: generate ×%3 first, or leave the generated inbetweens out")
-                                              .arg(frame + 1).arg(QString::fromStdString(cell.drawing)).arg(factor)));
+            return Status::badInput(toStd(ExportText::tr("Frame %1 (%2) is not generated yet (%3 is missing): generate ×%4 first")
+                                              .arg(frame + 1)
+                                              .arg(QString::fromStdString(cell.drawing),
+                                                   file.empty() ? ExportText::tr("no result folder") : displayPath(file))
+                                              .arg(factor)));
         return ExportFrame::fromFile(file, true);
     };
     std::vector<ExportFrame> frames;
