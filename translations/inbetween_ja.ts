@@ -1342,6 +1342,10 @@ Run &apos;inbetween COMMAND --help&apos; for the options of a command.</source>
         <source>the timesheet of task %1 is not an absolute path</source>
         <translation>タスク %1 のタイムシートが絶対パスではありません</translation>
     </message>
+    <message>
+        <source>the timesheet %1 changed since the inbetweens were made; generating again</source>
+        <translation>中割りを作った後にタイムシート %1 が変わりました。生成し直します</translation>
+    </message>
 </context>
 <context>
     <name>Generation</name>

@@ -112,6 +112,8 @@ QJsonObject FarmTaskRecord::toJson() const
     o[QStringLiteral("restart_count")] = restartCount;
     o[QStringLiteral("host")] = host;
     o[QStringLiteral("updated")] = updated;
+    if (!timesheetDigest.isEmpty())
+        o[QStringLiteral("timesheet_sha1")] = timesheetDigest;
     return o;
 }
 
@@ -130,6 +132,7 @@ std::optional<FarmTaskRecord> FarmTaskRecord::fromJson(const QJsonObject &o)
     r.restartCount = o.value(QStringLiteral("restart_count")).toInt();
     r.host = o.value(QStringLiteral("host")).toString();
     r.updated = o.value(QStringLiteral("updated")).toString();
+    r.timesheetDigest = o.value(QStringLiteral("timesheet_sha1")).toString();
     return r;
 }
 

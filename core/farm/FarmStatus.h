@@ -41,6 +41,9 @@ struct FarmTaskRecord {
     int restartCount = 0;    // SLURM_RESTART_COUNT
     QString host;
     QString updated;         // ISO 8601, UTC
+    // SHA-1 of the timesheet the frames were generated with (hex; empty
+    // without one): a sheet edited since then is generated for again.
+    QString timesheetDigest;
 
     QJsonObject toJson() const;
     static std::optional<FarmTaskRecord> fromJson(const QJsonObject &json);

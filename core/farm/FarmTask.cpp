@@ -5,6 +5,7 @@
 #include "util/Text.h"
 
 #include <QCoreApplication>
+#include <QCryptographicHash>
 #include <QDateTime>
 #include <QDir>
 #include <QElapsedTimer>
@@ -185,6 +186,20 @@ ChildResult runChild(const FarmTaskEnvironment &env, const QStringList &argument
 
 QString isoNow() { return QDateTime::currentDateTimeUtc().toString(Qt::ISODate); }
 
+// What identifies the timesheet a cut is generated with; empty for none, or
+// when it cannot be read (generation then fails and names the file).
+QString timesheetDigest(const QString &file)
+{
+    if (file.isEmpty())
+        return {};
+    QFile f(file);
+    if (!f.open(QIODevice::ReadOnly))
+        return {};
+    QCryptographicHash hash(QCryptographicHash::Sha1);
+    hash.addData(&f);
+    return QString::fromLatin1(hash.result().toHex());
+}
+
 qint64 fileSize(const QString &path)
 {
     const QFileInfo info(path);
@@ -236,8 +251,10 @@ Status runFarmTask(const QString &root, int task, const FarmTaskEnvironment &env
     const bool targetReached = settings.iterations > 0 && checkpoint.iteration >= settings.iterations;
     const bool budgetSpent = budgetSeconds > 0 && remainingSeconds < 1.0;
     const bool needsTraining = !checkpoint.exists || !(targetReached || budgetSpent);
-    const bool alreadyGenerated = previous && previous->state == FarmCutState::Generated
-                                  && generatedFrameCount(folder.path()) >= 0;
+    const QString sheetDigest = timesheetDigest(cut.timesheet);
+    const bool generatedBefore = previous && previous->state == FarmCutState::Generated && generatedFrameCount(folder.path()) >= 0;
+    const bool sheetChanged = generatedBefore && previous->timesheetDigest != sheetDigest;
+    const bool alreadyGenerated = generatedBefore && !sheetChanged;
 
     auto interrupted = [&](const QString &stage) -> Status {
         checkpoint = readCheckpointState(model);
@@ -355,7 +372,11 @@ Status runFarmTask(const QString &root, int task, const FarmTaskEnvironment &env
 
     record.state = FarmCutState::Generating;
     writeTaskRecord(folder.path(), record);
+    if (sheetChanged && !needsTraining)
+        say(TaskText::tr("the timesheet %1 changed since the inbetweens were made; generating again").arg(cut.timesheet));
     say(TaskText::tr("generating ×%1 from iteration %2").arg(settings.factor).arg(checkpoint.iteration));
+    // Read again: the sheet may have been edited while the cut trained.
+    const QString generatedDigest = timesheetDigest(cut.timesheet);
     QStringList args{QStringLiteral("generate"), QStringLiteral("--model"), model, QStringLiteral("--out"), framesDir,
                      QStringLiteral("--factor"), QString::number(settings.factor), QStringLiteral("--device"), settings.device,
                      QStringLiteral("--threads"), QString::number(threads), QStringLiteral("--progress"), QStringLiteral("json")};
@@ -385,6 +406,7 @@ Status runFarmTask(const QString &root, int task, const FarmTaskEnvironment &env
 
     record.state = FarmCutState::Generated;
     record.reason.clear();
+    record.timesheetDigest = generatedDigest;
     record.frames = generatedFrameCount(folder.path());
     writeTaskRecord(folder.path(), record);
     QJsonObject end;

@@ -375,6 +375,25 @@ private Q_SLOTS:
         QVERIFY2(project.ok(), project.status().message.c_str());
         QCOMPARE(QString::fromStdString(project->timesheetFile.string()), canonicalSheet);
 
+        // Run again unchanged: nothing to do. With the sheet edited (3 3 1 1
+        // jumps back from 3 to 1), the inbetweens are made again for it,
+        // without training again.
+        const int eventsBefore = readJsonLines(QDir(folder).filePath(farm::trainLogFile())).size();
+        r = run({QStringLiteral("farm"), QStringLiteral("run-task"), root, QStringLiteral("1"), QStringLiteral("--threads"), QStringLiteral("1")});
+        QCOMPARE(r.exitCode, 0);
+        QCOMPARE(readJsonLines(QDir(folder).filePath(farm::trainLogFile())).size(), eventsBefore);
+        const char *backIds[] = {"3", "3", "1", "1"};
+        for (int i = 0; i < 4; ++i)
+            column.cells[size_t(i)] = Cell::ofDrawing(backIds[i]);
+        QVERIFY(writeXdts(sheetFile.toStdString(), sheet).ok());
+        r = run({QStringLiteral("farm"), QStringLiteral("run-task"), root, QStringLiteral("1"), QStringLiteral("--threads"), QStringLiteral("1")});
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+        QVERIFY2(r.err.contains(QStringLiteral("changed")), qPrintable(r.err));
+        QVERIFY(!r.err.contains(QStringLiteral("training")));
+        QVERIFY(QFileInfo::exists(QDir(folder).filePath(QStringLiteral("frames/extra/3_1_2.png"))));
+        QCOMPARE(readTaskRecord(folder)->state, FarmCutState::Generated);
+        QCOMPARE(readTaskRecord(folder)->iteration, qint64(2));
+
         const QString broken = path(QStringLiteral("cuts/broken sheet"));
         test::writeCut(broken.toStdString(), test::movingDisc(cv::Size(64, 64), 3, 4.0, 6));
         QFile damaged(QDir(broken).filePath(QStringLiteral("c002.xdts")));
