@@ -16,6 +16,21 @@ using namespace ib;
 
 class TestCli : public QObject {
     Q_OBJECT
+
+    // `generate CUT --motion-only` into `out` at ×factor, quietly.
+    static test::ProcessResult generateMotionOnly(const QString &cut, const QString &out, const QString &factor, const QStringList &more)
+    {
+        return test::runCli(QStringList{QStringLiteral("generate"), cut, QStringLiteral("--motion-only"), QStringLiteral("--out"), out,
+                                        QStringLiteral("--factor"), factor, QStringLiteral("--progress"), QStringLiteral("none")} + more);
+    }
+    // Two image files with exactly the same pixels.
+    static bool pixelsEqual(const QString &a, const QString &b)
+    {
+        const cv::Mat x = cv::imread(a.toStdString(), cv::IMREAD_UNCHANGED);
+        const cv::Mat y = cv::imread(b.toStdString(), cv::IMREAD_UNCHANGED);
+        return !x.empty() && !y.empty() && cv::norm(x, y, cv::NORM_INF) == 0;
+    }
+
 private Q_SLOTS:
     void usageErrors()
     {
@@ -138,13 +153,7 @@ private Q_SLOTS:
         const QString cut = dir.filePath(QStringLiteral("cut"));
         test::writeCut(cut.toStdString(), test::movingDisc({48, 40}, 3, 4, 5));
         const auto run = [&](const QString &out, const QString &factor, const QStringList &more = {}) {
-            return test::runCli(QStringList{QStringLiteral("generate"), cut, QStringLiteral("--motion-only"), QStringLiteral("--out"), out,
-                                            QStringLiteral("--factor"), factor, QStringLiteral("--progress"), QStringLiteral("none")} + more);
-        };
-        const auto pixelsEqual = [](const QString &a, const QString &b) {
-            const cv::Mat x = cv::imread(a.toStdString(), cv::IMREAD_UNCHANGED);
-            const cv::Mat y = cv::imread(b.toStdString(), cv::IMREAD_UNCHANGED);
-            return !x.empty() && !y.empty() && cv::norm(x, y, cv::NORM_INF) == 0;
+            return generateMotionOnly(cut, out, factor, more);
         };
         const QStringList sequence2{QStringLiteral("0001.png"), QStringLiteral("0002.png"), QStringLiteral("0003.png"),
                                     QStringLiteral("0004.png"), QStringLiteral("0005.png"), QStringLiteral("frames.json")};
@@ -219,13 +228,7 @@ private Q_SLOTS:
         const QString cut = dir.filePath(QStringLiteral("cut"));
         test::writeCut(cut.toStdString(), test::movingDisc({48, 40}, 3, 4, 5));
         const auto run = [&](const QString &out, const QString &factor, const QStringList &more = {}) {
-            return test::runCli(QStringList{QStringLiteral("generate"), cut, QStringLiteral("--motion-only"), QStringLiteral("--out"), out,
-                                            QStringLiteral("--factor"), factor, QStringLiteral("--progress"), QStringLiteral("none")} + more);
-        };
-        const auto pixelsEqual = [](const QString &a, const QString &b) {
-            const cv::Mat x = cv::imread(a.toStdString(), cv::IMREAD_UNCHANGED);
-            const cv::Mat y = cv::imread(b.toStdString(), cv::IMREAD_UNCHANGED);
-            return !x.empty() && !y.empty() && cv::norm(x, y, cv::NORM_INF) == 0;
+            return generateMotionOnly(cut, out, factor, more);
         };
         // The whole sequences, to compare with: ×2 0002 is 1→2 at 1/2,
         // 0004 is 2→3 at 1/2; ×4 0002 is 1→2 at 1/4.
