@@ -1609,8 +1609,24 @@ bool MainWindow::startExport(const ExportChoice &choice)
     if (job.writeImages) {
         auto frames = framesOfSheetColumn(*m_session.cut(), m_session.ids(), column, sheet.duration,
                                           m_session.generatedFolder().toStdString(), m_session.factor(), choice.followTiming);
-        if (!frames.ok())
-            return fail(QString::fromStdString(frames.status().message));
+        if (!frames.ok()) {
+            // The shared message suits the command line; here there is one
+            // more way out, the dialog's own check box, worth naming only
+            // if the cut's own sheet would export.
+            QString message = QString::fromStdString(frames.status().message);
+            const auto originalsOnly = [&] {
+                const Timesheet &own = m_session.sheet();
+                if (own.columns.empty())
+                    return false;
+                const Column &ownColumn = own.columns[size_t(std::clamp(m_column, 0, int(own.columns.size()) - 1))];
+                return framesOfSheetColumn(*m_session.cut(), m_session.ids(), ownColumn, own.duration,
+                                           m_session.generatedFolder().toStdString(), m_session.factor(), choice.followTiming)
+                    .ok();
+            };
+            if (useResult && originalsOnly())
+                message += QLatin1Char('\n') + tr("Or export without the generated inbetweens (untick \"Include the generated inbetweens\").");
+            return fail(message);
+        }
         job.frames = std::move(*frames);
         ExportSettings &st = job.settings;
         switch (choice.kind) {

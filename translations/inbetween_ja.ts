@@ -2615,6 +2615,10 @@ Run &apos;inbetween COMMAND --help&apos; for the options of a command.</source>
         <source>with the cut&apos;s model</source>
         <translation>このカットのモデルで</translation>
     </message>
+    <message>
+        <source>Or export without the generated inbetweens (untick &quot;Include the generated inbetweens&quot;).</source>
+        <translation>または中割りを含めずに書き出してください（「生成した中割りを含める」のチェックを外す）。</translation>
+    </message>
 </context>
 <context>
     <name>ib::OnionSkinPanel</name>

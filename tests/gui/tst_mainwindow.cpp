@@ -473,6 +473,34 @@ private Q_SLOTS:
             QVERIFY(!bad.message.isEmpty());
             QVERIFY(QDir(choice.destination).entryList(QDir::Files).isEmpty());
 
+            // An inbetween missing from the result (frame 2 of the ×2 result,
+            // 1b, is the sequence's 0002.png): the message names the file and
+            // this dialog's way out, nothing is written, and without the
+            // generated inbetweens the five drawings export.
+            {
+                const QString inbetween = QDir(gen.outputFolder).filePath(QStringLiteral("0002.png"));
+                QVERIFY(QFile::rename(inbetween, inbetween + QStringLiteral(".away")));
+                ExportChoice missing;
+                missing.kind = ExportChoice::Kind::PngSequence;
+                missing.destination = m_dir.filePath(QStringLiteral("missing"));
+                missing.prefix = QStringLiteral("m");
+                QVERIFY(!w.startExport(missing));
+                QCOMPARE(exported.count(), 1);
+                const auto refused = exported.takeFirst().first().value<ExportOutcome>();
+                QVERIFY(!refused.ok);
+                QVERIFY2(refused.message.contains(QStringLiteral("0002.png")), qPrintable(refused.message));
+                QVERIFY2(refused.message.contains(QStringLiteral("untick \"Include the generated inbetweens\"")),
+                         qPrintable(refused.message));
+                QVERIFY(QDir(missing.destination).entryList(QDir::Files).isEmpty());
+                missing.includeGenerated = false;
+                QVERIFY(w.startExport(missing));
+                QVERIFY(exported.wait(120000));
+                const auto originals = exported.takeFirst().first().value<ExportOutcome>();
+                QVERIFY2(originals.ok, qPrintable(originals.message));
+                QCOMPARE(QDir(missing.destination).entryList({QStringLiteral("m_*.png")}, QDir::Files).size(), 5);
+                QVERIFY(QFile::rename(inbetween + QStringLiteral(".away"), inbetween));
+            }
+
             // Closing during training stops it, saves the model, then closes.
             panel->setTargetIterations(0);
             const qint64 before = TrainingWorker::readCheckpoint(w.session().checkpointPath).iteration;
