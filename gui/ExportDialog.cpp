@@ -66,6 +66,10 @@ ExportDialog::ExportDialog(const ExportChoice &initial, int frameCount, bool has
     m_timing->addItem(tr("Follow the timesheet (held frames repeated)"));
     m_timing->addItem(tr("One frame per drawing"));
     form->addRow(tr("Frames"), m_timing);
+    m_transparent = new QCheckBox(tr("Transparent paper (white becomes alpha; for line art)"), this);
+    m_transparent->setToolTip(tr("Lines keep their darkness and colour over any background; pale paint becomes partly "
+                                 "transparent too, so leave it off for painted cels"));
+    form->addRow(QString(), m_transparent);
 
     auto *range = new QHBoxLayout;
     m_first = new QSpinBox(this);
@@ -123,6 +127,7 @@ void ExportDialog::setChoice(const ExportChoice &c)
     m_originals->setChecked(c.includeOriginals);
     m_generated->setChecked(c.includeGenerated && m_generated->isEnabled());
     m_timing->setCurrentIndex(c.followTiming ? 0 : 1);
+    m_transparent->setChecked(c.transparentPaper);
     m_first->setValue(c.firstFrame);
     m_last->setValue(c.lastFrame);
     m_fps->setValue(c.fps);
@@ -141,6 +146,7 @@ ExportChoice ExportDialog::choice() const
     c.includeOriginals = m_originals->isChecked();
     c.includeGenerated = m_generated->isChecked();
     c.followTiming = m_timing->currentIndex() == 0;
+    c.transparentPaper = m_transparent->isChecked() && m_transparent->isEnabled();
     c.firstFrame = m_first->value();
     c.lastFrame = m_last->value();
     c.fps = m_fps->value();
@@ -215,6 +221,7 @@ void ExportDialog::updateControls()
     m_numbering->setEnabled(sequence);
     m_originals->setEnabled(images);
     m_timing->setEnabled(images);
+    m_transparent->setEnabled(images && kind != ExportChoice::Kind::Mp4); // MP4 has no alpha
     m_first->setEnabled(images);
     m_last->setEnabled(images);
     m_fps->setEnabled(movie);

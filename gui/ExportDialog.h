@@ -25,6 +25,7 @@ struct ExportChoice {
     bool includeOriginals = true;
     bool includeGenerated = true;      // the result (with inbetweens) or the original timing
     bool followTiming = true;          // one file per frame (holds repeated) or per drawing
+    bool transparentPaper = false;     // PNG, TIFF, APNG: white paper as alpha (line art over colour)
     int firstFrame = 1;                // 1-based, inclusive
     int lastFrame = 0;                 // 0 = to the end
     double fps = 24;
@@ -59,6 +60,7 @@ private:
     QCheckBox *m_originals = nullptr;
     QCheckBox *m_generated = nullptr;
     QComboBox *m_timing = nullptr;
+    QCheckBox *m_transparent = nullptr;
     QSpinBox *m_first = nullptr;
     QSpinBox *m_last = nullptr;
     QDoubleSpinBox *m_fps = nullptr;

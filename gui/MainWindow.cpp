@@ -1642,6 +1642,7 @@ bool MainWindow::startExport(const ExportChoice &choice)
         st.firstFrame = std::max(0, choice.firstFrame - 1);
         st.lastFrame = choice.lastFrame <= 0 ? -1 : choice.lastFrame - 1;
         st.includeOriginals = choice.includeOriginals;
+        st.transparentPaper = choice.transparentPaper;
         st.fps = choice.fps > 0 ? choice.fps : sheet.fps;
         st.previewScale = std::clamp(choice.previewScale, 0.05, 1.0);
     }

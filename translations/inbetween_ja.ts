@@ -961,6 +961,10 @@ Run &apos;inbetween COMMAND --help&apos; for the options of a command.</source>
         <source>--column needs a whole number</source>
         <translation>--column には整数が必要です</translation>
     </message>
+    <message>
+        <source>png, tif and apng: white paper as transparency, for line art over colour (pale paint turns partly transparent too).</source>
+        <translation>png・tif・apng: 紙の白を透明にする。色や背景に重ねる線画用（淡い塗りも半透明になる）。</translation>
+    </message>
 </context>
 <context>
     <name>Cut</name>
@@ -1170,6 +1174,10 @@ Run &apos;inbetween COMMAND --help&apos; for the options of a command.</source>
     <message>
         <source>no result folder</source>
         <translation>結果フォルダーなし</translation>
+    </message>
+    <message>
+        <source>An MP4 video cannot have transparent paper; export PNG, TIFF or APNG.</source>
+        <translation>MP4 動画では紙を透明にできません。PNG、TIFF または APNG で書き出してください。</translation>
     </message>
 </context>
 <context>
@@ -2031,6 +2039,14 @@ Run &apos;inbetween COMMAND --help&apos; for the options of a command.</source>
     <message>
         <source>Inbetweens &gt; Show the ×2 / ×4 Result picks which result is exported</source>
         <translation>書き出す結果は「中割り &gt; ×2 / ×4 の結果を表示」で選べます</translation>
+    </message>
+    <message>
+        <source>Transparent paper (white becomes alpha; for line art)</source>
+        <translation>紙を透明にする（白をアルファに。線画用）</translation>
+    </message>
+    <message>
+        <source>Lines keep their darkness and colour over any background; pale paint becomes partly transparent too, so leave it off for painted cels</source>
+        <translation>線はどの背景の上でも濃さと色を保ちます。淡い塗りも半透明になるため、仕上げ済みのセルでは使わないでください</translation>
     </message>
 </context>
 <context>

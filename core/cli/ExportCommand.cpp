@@ -112,7 +112,8 @@ int runExport(const QStringList &arguments)
     const QCommandLineOption progress(QStringLiteral("progress"), ExportCommandText::tr("auto, bar, lines, json or none."), QStringLiteral("STYLE"), QStringLiteral("auto"));
     const QCommandLineOption perDrawing(QStringLiteral("per-drawing"), ExportCommandText::tr("With a project: one file per drawing where it starts, instead of one per frame (holds repeated)."));
     const QCommandLineOption column(QStringLiteral("column"), ExportCommandText::tr("With a project: the timesheet column to export, counted from 1 (default 1)."), QStringLiteral("N"), QStringLiteral("1"));
-    parser.addOptions({out, format, prefix, numbering, frames, inbetweensOnly, fps, scale, xdts, noXdts, perDrawing, column, threads, progress});
+    const QCommandLineOption transparentPaper(QStringLiteral("transparent-paper"), ExportCommandText::tr("png, tif and apng: white paper as transparency, for line art over colour (pale paint turns partly transparent too)."));
+    parser.addOptions({out, format, prefix, numbering, frames, inbetweensOnly, transparentPaper, fps, scale, xdts, noXdts, perDrawing, column, threads, progress});
     if (auto code = parseOrExit(parser, arguments, ExportCommandText::tr("Export a generated result as images, a preview and a timesheet.")))
         return *code;
     if (parser.positionalArguments().size() != 1)
@@ -152,6 +153,7 @@ int runExport(const QStringList &arguments)
         settings.lastFrame = match.captured(2).toInt() - 1;
     }
     settings.includeOriginals = !parser.isSet(inbetweensOnly);
+    settings.transparentPaper = parser.isSet(transparentPaper);
     bool ok = false;
     settings.fps = parser.value(fps).toDouble(&ok);
     if (!ok || !std::isfinite(settings.fps) || settings.fps < 1 || settings.fps > 240)

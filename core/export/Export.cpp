@@ -108,6 +108,8 @@ Status validate(const ExportSettings &s)
         break;
     case ExportFormat::Mp4Video:
     case ExportFormat::AnimatedPng:
+        if (s.format == ExportFormat::Mp4Video && s.transparentPaper)
+            return Status::usage(toStd(ExportText::tr("An MP4 video cannot have transparent paper; export PNG, TIFF or APNG.")));
         if (!(s.fps > 0 && s.fps <= 1000)) {
             return Status::usage(toStd(ExportText::tr("The frame rate must be between 0 and 1000 frames per second, "
                                                       "not %1.").arg(s.fps)));
@@ -152,7 +154,7 @@ Result<cv::Mat> frameImage(const ExportFrame &f, int position)
     return loadDrawing(f.path);
 }
 
-// 8-bit BGR for OpenCV's encoders, scaled for previews.
+// 8-bit BGR (BGRA from RGBA) for OpenCV's encoders, scaled for previews.
 cv::Mat toBgr8(const cv::Mat &rgb, double scale)
 {
     cv::Mat m = rgb;
@@ -161,7 +163,7 @@ cv::Mat toBgr8(const cv::Mat &rgb, double scale)
         cv::resize(rgb, m, size, 0, 0, cv::INTER_AREA);
     }
     cv::Mat bgr;
-    cv::cvtColor(m, bgr, cv::COLOR_RGB2BGR);
+    cv::cvtColor(m, bgr, m.channels() == 4 ? cv::COLOR_RGBA2BGRA : cv::COLOR_RGB2BGR);
     cv::Mat out;
     bgr.convertTo(out, CV_8U, 255.0);
     return out;
@@ -330,7 +332,7 @@ Result<ExportSummary> exportSequence(Job &job)
             cleanUp();
             return image.status();
         }
-        auto bytes = encodeDrawing(*image, lower(s.extension));
+        auto bytes = encodeDrawing(s.transparentPaper ? whitePaperToAlpha(*image) : *image, lower(s.extension));
         if (!bytes.ok()) {
             cleanUp();
             return bytes.status();
@@ -410,7 +412,9 @@ Result<ExportSummary> exportApng(Job &job)
         auto image = frameImage(job.frames[size_t(position)], position);
         if (!image.ok())
             return image.status();
-        const cv::Mat bgr = toBgr8(*image, s.previewScale);
+        // Transparent paper is made at full size, before the preview is
+        // scaled, so a scaled preview's edges are those of the full one.
+        const cv::Mat bgr = toBgr8(s.transparentPaper ? whitePaperToAlpha(*image) : *image, s.previewScale);
         if (k == 0) {
             firstSize = bgr.size();
         } else if (bgr.size() != firstSize) {
@@ -714,6 +718,28 @@ Result<std::vector<ExportFrame>> framesOfSheetColumn(const Cut &cut, const Drawi
         frames.push_back(std::move(*frame));
     }
     return frames;
+}
+
+cv::Mat whitePaperToAlpha(const cv::Mat &rgb)
+{
+    CV_Assert(rgb.type() == CV_32FC3);
+    cv::Mat rgba(rgb.size(), CV_32FC4);
+    for (int y = 0; y < rgb.rows; ++y) {
+        const cv::Vec3f *in = rgb.ptr<cv::Vec3f>(y);
+        cv::Vec4f *out = rgba.ptr<cv::Vec4f>(y);
+        for (int x = 0; x < rgb.cols; ++x) {
+            const cv::Vec3f c = in[x];
+            const float alpha = std::clamp(1.0f - std::min({c[0], c[1], c[2]}), 0.0f, 1.0f);
+            if (alpha <= 0.0f) {
+                out[x] = cv::Vec4f(1.0f, 1.0f, 1.0f, 0.0f);
+                continue;
+            }
+            for (int k = 0; k < 3; ++k)
+                out[x][k] = std::clamp((c[k] - 1.0f) / alpha + 1.0f, 0.0f, 1.0f);
+            out[x][3] = alpha;
+        }
+    }
+    return rgba;
 }
 
 std::string sequenceFileName(const std::string &prefix, int number, int digits, const std::string &extension)

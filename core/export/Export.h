@@ -93,6 +93,11 @@ struct ExportSettings {
     int lastFrame = -1;
     bool includeOriginals = true;
 
+    // Image sequence and APNG: white paper written as transparency
+    // (whitePaperToAlpha), for line art laid over colour or a background.
+    // An MP4 has no alpha and refuses it.
+    bool transparentPaper = false;
+
     // Video / APNG.
     double fps = 24.0;
     double previewScale = 1.0;          // (0, 1]: smaller previews of large scans
@@ -130,6 +135,14 @@ public:
 // the settings are invalid.
 std::vector<std::filesystem::path> plannedExportFiles(const std::vector<ExportFrame> &frames,
                                                       const ExportSettings &settings);
+
+// White paper made transparent, as colour-to-alpha against white (GIMP's
+// Color to Alpha): alpha = max over the channels of 1 − c, and each channel
+// (c − 1)/alpha + 1. Laid back over white it is the drawing again, so
+// antialiased edges keep their darkness and a red or blue line its colour;
+// a pale fill becomes partly transparent, which is why it is meant for line
+// art. CV_32FC3 RGB in [0,1] in, CV_32FC4 RGBA out.
+cv::Mat whitePaperToAlpha(const cv::Mat &rgb);
 
 // <prefix>_<number, zero-padded to `digits`><extension>
 std::string sequenceFileName(const std::string &prefix, int number, int digits, const std::string &extension);

@@ -229,7 +229,7 @@ Result<std::vector<unsigned char>> encodeDrawing(const cv::Mat &rgb, const std::
 {
     const std::string ext = lower(extensionIn);
     cv::Mat bgr;
-    cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
+    cv::cvtColor(rgb, bgr, rgb.channels() == 4 ? cv::COLOR_RGBA2BGRA : cv::COLOR_RGB2BGR);
     cv::Mat out;
     std::vector<int> params;
     if (ext == ".tif" || ext == ".tiff") {

@@ -35,8 +35,9 @@ Result<cv::Mat> loadDrawing(const std::filesystem::path &path, std::string *note
 Result<cv::Mat> decodeDrawing(const std::vector<unsigned char> &bytes, const std::filesystem::path &nameForMessages,
                               std::string *note = nullptr);
 
-// Encodes a drawing (CV_32FC3 RGB in [0,1]); the format follows the
-// extension (.png 8 bit, .tif/.tiff 16 bit, .jpg, .bmp).
+// Encodes a drawing (CV_32FC3 RGB in [0,1], or CV_32FC4 RGBA for PNG and
+// TIFF); the format follows the extension (.png 8 bit, .tif/.tiff 16 bit,
+// .jpg, .bmp).
 Result<std::vector<unsigned char>> encodeDrawing(const cv::Mat &rgb, const std::string &extension);
 
 // Encodes and writes atomically.

@@ -366,9 +366,27 @@ private Q_SLOTS:
                  (QStringList{QStringLiteral("frame_0002.png"), QStringLiteral("frame_0003.png"), QStringLiteral("frame_0004.png"),
                               QStringLiteral("frame_0005.png")}));
 
+        // Transparent paper: RGBA files whose paper has alpha 0 and which,
+        // over white, are the generated frames.
+        const QString clear = dir.filePath(QStringLiteral("export/clear"));
+        r = test::runCli({QStringLiteral("export"), result, QStringLiteral("--out"), clear, QStringLiteral("--transparent-paper"),
+                          QStringLiteral("--no-xdts")});
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+        {
+            const QString file = QDir(clear).filePath(QStringLiteral("frame_0003.png"));
+            const cv::Mat rgba = cv::imread(file.toStdString(), cv::IMREAD_UNCHANGED);
+            QCOMPARE(rgba.type(), CV_8UC4);
+            QCOMPARE(int(rgba.at<cv::Vec4b>(0, 0)[3]), 0); // the corner is paper
+            auto overWhite = loadDrawing(file.toStdString());
+            auto generated = loadDrawing(QDir(result).filePath(QStringLiteral("0003.png")).toStdString());
+            QVERIFY(overWhite.ok() && generated.ok());
+            QVERIFY(cv::norm(*overWhite, *generated, cv::NORM_INF) <= 2.0 / 255.0);
+        }
+
         // Usage errors: exit code 2, nothing written.
         const QString unused = dir.filePath(QStringLiteral("unused"));
         for (const QStringList &bad : {QStringList{QStringLiteral("--format"), QStringLiteral("gif")},
+                                       QStringList{QStringLiteral("--format"), QStringLiteral("mp4"), QStringLiteral("--transparent-paper")},
                                        QStringList{QStringLiteral("--frames"), QStringLiteral("5-2")},
                                        QStringList{QStringLiteral("--frames"), QStringLiteral("10-20")},
                                        QStringList{QStringLiteral("--fps"), QStringLiteral("0")},

@@ -405,6 +405,79 @@ private Q_SLOTS:
         QCOMPARE(bytesOf(file), bytes); // the earlier preview survives
     }
 
+    // Colour-to-alpha against white, values worked out by hand:
+    // alpha = 1 − min(r, g, b), each channel (c − 1)/alpha + 1.
+    void whitePaperBecomesAlpha()
+    {
+        const std::vector<cv::Vec3f> in = {{1, 1, 1}, {0, 0, 0}, {0.5f, 0.5f, 0.5f}, {1, 0, 0}, {0.75f, 0.75f, 1}, {0.6f, 0.8f, 1}};
+        const std::vector<cv::Vec4f> expected = {{1, 1, 1, 0}, {0, 0, 0, 1}, {0, 0, 0, 0.5f}, {1, 0, 0, 1}, {0, 0, 1, 0.25f}, {0, 0.5f, 1, 0.4f}};
+        cv::Mat rgb(1, int(in.size()), CV_32FC3);
+        for (size_t i = 0; i < in.size(); ++i)
+            rgb.at<cv::Vec3f>(0, int(i)) = in[i];
+        const cv::Mat rgba = whitePaperToAlpha(rgb);
+        QCOMPARE(rgba.type(), CV_32FC4);
+        for (size_t i = 0; i < in.size(); ++i)
+            for (int k = 0; k < 4; ++k)
+                QVERIFY2(std::abs(rgba.at<cv::Vec4f>(0, int(i))[k] - expected[i][k]) < 1e-5,
+                         qPrintable(QStringLiteral("pixel %1 channel %2: %3").arg(i).arg(k).arg(rgba.at<cv::Vec4f>(0, int(i))[k])));
+
+        // A sequence with transparent paper: 8-bit RGBA files, paper at
+        // alpha 0, and over white (as a cut is loaded) the frames again.
+        QTemporaryDir tmp;
+        const fs::path dir = tmp.path().toStdString();
+        const auto frames = sampleResult();
+        ExportSettings s;
+        s.destination = dir / "png";
+        s.transparentPaper = true;
+        auto r = exportFrames(frames, s);
+        QVERIFY2(r.ok(), r.status().message.c_str());
+        const cv::Mat raw = cv::imread((s.destination / "frame_0003.png").string(), cv::IMREAD_UNCHANGED);
+        QCOMPARE(raw.type(), CV_8UC4);
+        const cv::Mat &source = frames[2].image;
+        int paper = 0;
+        for (int y = 0; y < source.rows; ++y)
+            for (int x = 0; x < source.cols; ++x)
+                if (source.at<cv::Vec3f>(y, x) == cv::Vec3f(1, 1, 1)) {
+                    QCOMPARE(int(raw.at<cv::Vec4b>(y, x)[3]), 0);
+                    ++paper;
+                }
+        QVERIFY(paper > source.total() / 4);
+        auto back = loadDrawing(s.destination / "frame_0003.png");
+        QVERIFY(back.ok());
+        QVERIFY(meanAbsDiff(*back, source) < 0.004);
+        // 16-bit TIFF keeps the alpha too.
+        s.destination = dir / "tif";
+        s.extension = ".tif";
+        r = exportFrames(frames, s);
+        QVERIFY2(r.ok(), r.status().message.c_str());
+        const cv::Mat tif = cv::imread((s.destination / "frame_0003.tif").string(), cv::IMREAD_UNCHANGED);
+        QCOMPARE(tif.type(), CV_16UC4);
+        back = loadDrawing(s.destination / "frame_0003.tif");
+        QVERIFY(back.ok());
+        QVERIFY(meanAbsDiff(*back, source) < 0.001);
+
+        // APNG: colour type 6 (RGBA), frames replace each other (blend
+        // source), so transparent paper does not pile up.
+        s.format = ExportFormat::AnimatedPng;
+        s.destination = dir / "preview.png";
+        r = exportFrames(frames, s);
+        QVERIFY2(r.ok(), r.status().message.c_str());
+        std::vector<Chunk> chunks;
+        QVERIFY(parsePng(bytesOf(s.destination), chunks));
+        QCOMPARE(int(chunks[0].data[9]), 6);
+        for (const Chunk &c : chunks)
+            if (c.type == "fcTL")
+                QCOMPARE(int(c.data[25]), 0);
+
+        // An MP4 has no alpha: refused, naming what can.
+        s.format = ExportFormat::Mp4Video;
+        s.destination = dir / "preview.mp4";
+        r = exportFrames(frames, s);
+        QCOMPARE(r.status().code, StatusCode::UsageError);
+        QVERIFY(QString::fromStdString(r.status().message).contains(QStringLiteral("APNG")));
+        QVERIFY(!fs::exists(s.destination));
+    }
+
     void mp4ReadsBack()
     {
         std::string why;
