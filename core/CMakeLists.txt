@@ -25,6 +25,7 @@ add_library(core STATIC
     generation/Generation.h generation/Generation.cpp
     generation/MotionAlignment.h generation/MotionAlignment.cpp
     generation/MotionInterpolator.h generation/MotionInterpolator.cpp
+    generation/PixelGrid.h generation/PixelGrid.cpp
     generation/SheetGeneration.h generation/SheetGeneration.cpp
 )
 file(GLOB IB_CORE_EXTRA CONFIGURE_DEPENDS

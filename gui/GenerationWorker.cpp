@@ -6,6 +6,7 @@
 #include "io/Cut.h"
 #include "io/ImageIo.h"
 #include "generation/MotionInterpolator.h"
+#include "generation/PixelGrid.h"
 #include "generation/NetworkInterpolator.h"
 #include "generation/SheetGeneration.h"
 #include "net/CpuMemory.h"
@@ -56,11 +57,13 @@ bool GenerationWorker::start(const GenerationJob &job)
             if (!device.ok())
                 throw std::runtime_error(device.status().message);
             std::unique_ptr<Interpolator> model;
+            int pixelBlock = 1;
             if (job.checkpointPath.isEmpty()) {
                 // No model: the drawings moved along the motion picked for this cut.
                 auto motion = std::make_unique<MotionInterpolator>(MotionInterpolator::forCut(job.cut->drawings, detectMode(*job.cut)));
                 outcome.method = tr("from motion alone, no model (%1)").arg(QString::fromStdString(describeMotion(motion->motion(), motion->mode())));
-                model = std::move(motion);
+                const DrawingMode mode = motion->mode();
+                model = onPixelGrid(std::move(motion), job.cut->drawings, mode, &pixelBlock);
             } else {
                 auto checkpoint = Checkpoint::read(job.checkpointPath.toStdString());
                 if (!checkpoint.ok())
@@ -70,8 +73,14 @@ bool GenerationWorker::start(const GenerationJob &job)
                     throw std::runtime_error(net.status().message);
                 TilingSettings tiling;
                 tiling.tileSize = std::max(64, job.tileSize / 16 * 16);
-                model = std::make_unique<NetworkInterpolator>(*net, *device, checkpoint->info().settings.precision, tiling,
-                                                              InferenceOptions::from(checkpoint->info().settings, checkpoint->info().refinementAccepted));
+                const InferenceOptions inference = InferenceOptions::from(checkpoint->info().settings, checkpoint->info().refinementAccepted);
+                model = onPixelGrid(std::make_unique<NetworkInterpolator>(*net, *device, checkpoint->info().settings.precision, tiling, inference),
+                                    job.cut->drawings, inference, &pixelBlock);
+            }
+            if (pixelBlock > 1) {
+                outcome.method = outcome.method.isEmpty()
+                                     ? tr("with the cut's model, kept on the drawings' %1×%1 pixel grid").arg(pixelBlock)
+                                     : tr("%1, kept on the drawings' %2×%2 pixel grid").arg(outcome.method).arg(pixelBlock);
             }
             Interpolator &interpolator = *model;
             GenerationRequest request;

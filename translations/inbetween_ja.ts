@@ -965,6 +965,14 @@ Run &apos;inbetween COMMAND --help&apos; for the options of a command.</source>
         <source>png, tif and apng: white paper as transparency, for line art over colour (pale paint turns partly transparent too).</source>
         <translation>png・tif・apng: 紙の白を透明にする。色や背景に重ねる線画用（淡い塗りも半透明になる）。</translation>
     </message>
+    <message>
+        <source>The drawings are pixel art enlarged %1×: each inbetween is averaged over its %1×%1 blocks</source>
+        <translation>絵は %1 倍に拡大したドット絵です。中割りは %1×%1 のブロックごとに平均します</translation>
+    </message>
+    <message>
+        <source>Pixel art enlarged %1×: each inbetween is averaged over its %1×%1 blocks</source>
+        <translation>%1 倍に拡大したドット絵: 中割りは %1×%1 のブロックごとに平均</translation>
+    </message>
 </context>
 <context>
     <name>Cut</name>
@@ -2065,6 +2073,14 @@ Run &apos;inbetween COMMAND --help&apos; for the options of a command.</source>
     <message>
         <source>from motion alone, no model (%1)</source>
         <translation>動きだけから、モデルなし（%1）</translation>
+    </message>
+    <message>
+        <source>with the cut&apos;s model, kept on the drawings&apos; %1×%1 pixel grid</source>
+        <translation>カットのモデルで、絵の %1×%1 ドットの格子に合わせて</translation>
+    </message>
+    <message>
+        <source>%1, kept on the drawings&apos; %2×%2 pixel grid</source>
+        <translation>%1、絵の %2×%2 ドットの格子に合わせて</translation>
     </message>
 </context>
 <context>

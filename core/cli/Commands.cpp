@@ -4,6 +4,7 @@
 #include "cli/CommandSupport.h"
 #include "generation/Generation.h"
 #include "generation/MotionInterpolator.h"
+#include "generation/PixelGrid.h"
 #include "generation/NetworkInterpolator.h"
 #include "generation/SheetGeneration.h"
 #include "io/ImageIo.h"
@@ -384,6 +385,7 @@ int runGenerate(const QStringList &arguments)
         printError(QString::fromStdString(note));
 
     std::unique_ptr<Interpolator> interpolator;
+    int pixelBlock = 1;
     if (checkpoint) {
         auto net = checkpoint->restoreModel(*dev);
         if (!net.ok())
@@ -392,7 +394,9 @@ int runGenerate(const QStringList &arguments)
         if (info.imageWidth != cut->size().width || info.imageHeight != cut->size().height)
             printError(TrainText::tr("Note: the model was trained on %1×%2 drawings; this cut is %3×%4")
                            .arg(info.imageWidth).arg(info.imageHeight).arg(cut->size().width).arg(cut->size().height));
-        interpolator = std::make_unique<NetworkInterpolator>(*net, *dev, prec, tiling, InferenceOptions::from(info.settings, info.refinementAccepted));
+        const InferenceOptions inference = InferenceOptions::from(info.settings, info.refinementAccepted);
+        interpolator = onPixelGrid(std::make_unique<NetworkInterpolator>(*net, *dev, prec, tiling, inference), cut->drawings, inference,
+                                   &pixelBlock);
     } else {
         auto settings = settingsFromOptions(QStringLiteral("aligned"), parser.value(mode), QStringLiteral("fp32"), *cut);
         if (!settings.ok())
@@ -400,8 +404,11 @@ int runGenerate(const QStringList &arguments)
         auto motion = std::make_unique<MotionInterpolator>(MotionInterpolator::forCut(cut->drawings, settings->mode));
         printError(TrainText::tr("From motion alone (%1 mode, no model): %2")
                        .arg(QString::fromLatin1(modeName(motion->mode())), QString::fromStdString(describeMotion(motion->motion(), motion->mode()))));
-        interpolator = std::move(motion);
+        const DrawingMode motionMode = motion->mode();
+        interpolator = onPixelGrid(std::move(motion), cut->drawings, motionMode, &pixelBlock);
     }
+    if (pixelBlock > 1)
+        printError(TrainText::tr("The drawings are pixel art enlarged %1×: each inbetween is averaged over its %1×%1 blocks").arg(pixelBlock));
     if (sheet && parser.isSet(timesheet))
         return generateForSheet(*cut, *interpolator, *sheet, sheetFile, f, parser.value(out), "." + ext.toStdString(), *style);
 

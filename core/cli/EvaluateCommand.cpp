@@ -8,6 +8,7 @@
 #include "evaluation/Baselines.h"
 #include "evaluation/Evaluation.h"
 #include "generation/MotionInterpolator.h"
+#include "generation/PixelGrid.h"
 #include "generation/NetworkInterpolator.h"
 #include "io/AtomicFile.h"
 #include "net/Device.h"
@@ -140,13 +141,15 @@ Result<TrainedModel> trainModelForEvaluation(const std::vector<cv::Mat> &cutDraw
         return net.status();
 
     TrainedModel model;
-    model.interpolator = std::make_unique<NetworkInterpolator>(*net, options.device, options.settings.precision, TilingSettings{},
-                                                                InferenceOptions::from(checkpoint->info().settings, checkpoint->info().refinementAccepted));
+    const InferenceOptions inference = InferenceOptions::from(checkpoint->info().settings, checkpoint->info().refinementAccepted);
+    model.interpolator = onPixelGrid(std::make_unique<NetworkInterpolator>(*net, options.device, options.settings.precision,
+                                                                           TilingSettings{}, inference),
+                                     cutDrawings, inference);
     if (options.otherPrecision) {
         const Precision other = options.settings.precision == Precision::Float32 ? Precision::BFloat16 : Precision::Float32;
         model.otherPrecision = std::make_unique<NamedInterpolator>(
-            std::make_unique<NetworkInterpolator>(*net, options.device, other, TilingSettings{},
-                                                  InferenceOptions::from(checkpoint->info().settings, checkpoint->info().refinementAccepted)),
+            onPixelGrid(std::make_unique<NetworkInterpolator>(*net, options.device, other, TilingSettings{}, inference), cutDrawings,
+                        inference),
             std::string("model-") + precisionName(other));
     }
     model.trainingSeconds = seconds;
@@ -371,12 +374,23 @@ int runEvaluate(const QStringList &arguments)
     // the network's correction adds (or takes away) on the held-out frames.
     // With --motion-only it is scored without a model, its motion picked on
     // the cut as training would pick it.
-    std::unique_ptr<MotionInterpolator> motionAlone;
+    std::unique_ptr<MotionInterpolator> motion;
     if (model && model->settings.alignInputs && model->settings.network.residual)
-        motionAlone = std::make_unique<MotionInterpolator>(model->settings.mode, model->settings.motion);
+        motion = std::make_unique<MotionInterpolator>(model->settings.mode, model->settings.motion);
     else if (parser.isSet(motionOnly))
-        motionAlone = std::make_unique<MotionInterpolator>(
+        motion = std::make_unique<MotionInterpolator>(
             MotionInterpolator::forCut(cutDrawings, info.lineArt ? DrawingMode::Scan : DrawingMode::Cel));
+    // On the cut's pixel grid where it is enlarged pixel art, as generate
+    // makes it; `motionUsed` keeps what the motion is for the report.
+    const MotionInterpolator *motionUsed = motion.get();
+    int pixelBlock = 1;
+    std::unique_ptr<Interpolator> motionAlone;
+    if (motion) {
+        const DrawingMode mode = motion->mode();
+        motionAlone = onPixelGrid(std::move(motion), cutDrawings, mode, &pixelBlock);
+    } else if (model && model->settings.alignInputs && model->settings.mode == DrawingMode::Cel) {
+        pixelBlock = pixelBlockSize(cutDrawings);
+    }
     if (motionAlone) {
         methods.push_back(motionAlone.get());
         modelNames.push_back(motionAlone->name());
@@ -459,9 +473,11 @@ int runEvaluate(const QStringList &arguments)
     }
     if (!model && motionAlone)
         printLine(EvalText::tr("Motion alone: %1 (not trained, --motion-only)")
-                      .arg(QString::fromStdString(describeMotion(motionAlone->motion(), motionAlone->mode()))));
+                      .arg(QString::fromStdString(describeMotion(motionUsed->motion(), motionUsed->mode()))));
     else if (!model)
         printLine(EvalText::tr("Model: not trained (--baselines-only)"));
+    if (pixelBlock > 1)
+        printLine(EvalText::tr("Pixel art enlarged %1×: each inbetween is averaged over its %1×%1 blocks").arg(pixelBlock));
 
     if (parser.isSet(json)) {
         QJsonObject root;
@@ -497,12 +513,13 @@ int runEvaluate(const QStringList &arguments)
             if (parser.isSet(startFrom))
                 training[QStringLiteral("start_from")] = parser.value(startFrom);
         }
+        root[QStringLiteral("pixel_block")] = pixelBlock; // 1: not averaged over blocks
         if (motionAlone) {
             QJsonObject motion;
-            motion[QStringLiteral("flow")] = QLatin1String(motionFlowName(motionAlone->motion().flow));
-            motion[QStringLiteral("blur")] = motionAlone->motion().blur;
-            motion[QStringLiteral("warpShare")] = motionAlone->motion().warpShare;
-            motion[QStringLiteral("description")] = QString::fromStdString(describeMotion(motionAlone->motion(), motionAlone->mode()));
+            motion[QStringLiteral("flow")] = QLatin1String(motionFlowName(motionUsed->motion().flow));
+            motion[QStringLiteral("blur")] = motionUsed->motion().blur;
+            motion[QStringLiteral("warpShare")] = motionUsed->motion().warpShare;
+            motion[QStringLiteral("description")] = QString::fromStdString(describeMotion(motionUsed->motion(), motionUsed->mode()));
             root[QStringLiteral("motion")] = motion;
         }
         root[QStringLiteral("training")] = training;

@@ -11,6 +11,7 @@
 #include <QtTest>
 
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
 using namespace ib;
 
@@ -220,6 +221,42 @@ private Q_SLOTS:
         QCOMPARE(r.exitCode, 3);
         QVERIFY2(r.err.contains(QStringLiteral("damaged.xdts")), qPrintable(r.err));
         QVERIFY(!QDir(dir.filePath(QStringLiteral("none"))).exists());
+    }
+
+    // A sprite enlarged by repeating its pixels (here 4×) is inbetweened
+    // on that grid: the command says so, and every 4×4 block of a generated
+    // frame is one colour. Drawn line art of the same size is not.
+    void generatePutsPixelArtOnItsGrid()
+    {
+        QTemporaryDir dir;
+        std::vector<cv::Mat> sprite;
+        for (int i = 0; i < 3; ++i) {
+            cv::Mat small(20, 24, CV_32FC3, cv::Scalar(1.0, 1.0, 1.0));
+            cv::rectangle(small, cv::Rect(3 + 3 * i, 6, 7, 6), cv::Scalar(0.9, 0.3, 0.2), cv::FILLED);
+            cv::rectangle(small, cv::Rect(5 + 3 * i, 8, 3, 2), cv::Scalar(0.1, 0.2, 0.6), cv::FILLED);
+            cv::Mat big;
+            cv::resize(small, big, cv::Size(), 4, 4, cv::INTER_NEAREST);
+            sprite.push_back(big);
+        }
+        const QString cut = dir.filePath(QStringLiteral("sprite"));
+        test::writeCut(cut.toStdString(), sprite);
+        const QString out = dir.filePath(QStringLiteral("out"));
+        auto r = generateMotionOnly(cut, out, QStringLiteral("2"), {QStringLiteral("--mode"), QStringLiteral("cel")});
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+        QVERIFY2(r.err.contains(QStringLiteral("pixel art enlarged 4×")), qPrintable(r.err));
+        const cv::Mat frame = cv::imread(QDir(out).filePath(QStringLiteral("0002.png")).toStdString(), cv::IMREAD_COLOR);
+        QCOMPARE(frame.size(), cv::Size(96, 80));
+        for (int y = 0; y < frame.rows; ++y)
+            for (int x = 0; x < frame.cols; ++x)
+                QVERIFY2(frame.at<cv::Vec3b>(y, x) == frame.at<cv::Vec3b>(y - y % 4, x - x % 4),
+                         qPrintable(QStringLiteral("(%1, %2) differs from its block").arg(x).arg(y)));
+        // Something moved: the inbetween is neither drawing.
+        const cv::Mat first = cv::imread(QDir(cut).filePath(QStringLiteral("0001.png")).toStdString(), cv::IMREAD_COLOR);
+        QVERIFY(cv::norm(frame, first, cv::NORM_INF) > 0);
+
+        r = generateMotionOnly(cut, dir.filePath(QStringLiteral("lines")), QStringLiteral("2"), {QStringLiteral("--mode"), QStringLiteral("scan")});
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+        QVERIFY2(!r.err.contains(QStringLiteral("pixel art")), qPrintable(r.err));
     }
 
     void generateFollowsATimesheet()

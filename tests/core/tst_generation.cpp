@@ -4,6 +4,7 @@
 #include "generation/MotionAlignment.h"
 #include "generation/MotionInterpolator.h"
 #include "generation/NetworkInterpolator.h"
+#include "generation/PixelGrid.h"
 #include "generation/SheetGeneration.h"
 #include "io/ImageIo.h"
 #include "util/SideBySide.h"
@@ -53,6 +54,19 @@ cv::Mat tagged(float id)
     cv::Mat m(16, 16, CV_32FC3, cv::Scalar::all(1.0));
     m.at<cv::Vec3f>(0, 0) = cv::Vec3f(id, 0, 0);
     return m;
+}
+// Random colours, each pixel repeated into a k×k block (a sprite shown
+// enlarged by nearest neighbour), cropped to `size`.
+cv::Mat enlargedPixelArt(cv::Size small, int k, cv::Size size, unsigned seed)
+{
+    cv::Mat art(small, CV_32FC3);
+    cv::RNG rng(seed);
+    rng.fill(art, cv::RNG::UNIFORM, cv::Scalar::all(0.0), cv::Scalar::all(1.0));
+    cv::Mat out(size, CV_32FC3);
+    for (int y = 0; y < size.height; ++y)
+        for (int x = 0; x < size.width; ++x)
+            out.at<cv::Vec3f>(y, x) = art.at<cv::Vec3f>(y / k, x / k);
+    return out;
 }
 } // namespace
 
@@ -441,6 +455,105 @@ private Q_SLOTS:
         // The cut's own motion: a disc moving steadily is not a hold.
         const MotionInterpolator picked = MotionInterpolator::forCut(test::movingDisc(size, 5, 8, 8), DrawingMode::Scan);
         QVERIFY(picked.motion().flow != MotionFlow::Hold);
+    }
+
+    // Pixel art enlarged by whole blocks is found from the drawings alone:
+    // the largest block size at which every block of every drawing is one
+    // colour, partial blocks at the right and bottom included.
+    void pixelArtBlockSize()
+    {
+        const cv::Mat six = enlargedPixelArt({12, 9}, 6, {72, 54}, 1);
+        QCOMPARE(pixelBlockSize({six}), 6); // not 3 or 2, which also hold
+        QCOMPARE(pixelBlockSize({six, enlargedPixelArt({12, 9}, 6, {72, 54}, 2)}), 6);
+        QCOMPARE(pixelBlockSize({enlargedPixelArt({12, 9}, 4, {46, 35}, 3)}), 4); // cropped mid-block
+        // One drawing of the cut on another grid: only the common one holds.
+        QCOMPARE(pixelBlockSize({six, enlargedPixelArt({24, 18}, 3, {72, 54}, 4)}), 3);
+        // A single pixel off its block's colour: not pixel art at all.
+        cv::Mat touched = six.clone();
+        touched.at<cv::Vec3f>(13, 25) = cv::Vec3f(0.5f, 0.5f, 0.5f);
+        QCOMPARE(pixelBlockSize({six, touched}), 1);
+        // Drawn lines are not pixel art.
+        QCOMPARE(pixelBlockSize({ringDrawing(60)}), 1);
+        // 3×3 pixels enlarged 8×: 24 px is under four blocks of 8, so the
+        // largest block that counts is 4 (6 would straddle the edge at 8).
+        QCOMPARE(pixelBlockSize({enlargedPixelArt({3, 3}, 8, {24, 24}, 5)}), 4);
+    }
+
+    // Each block replaced by its mean, worked out by hand on a 3×5 image
+    // with 2×2 blocks (partial ones at the right and bottom).
+    void averageOverBlocksByHand()
+    {
+        const float v[3][5] = {{0.0f, 0.2f, 0.4f, 0.6f, 1.0f}, {0.4f, 0.6f, 0.0f, 0.2f, 0.0f}, {0.1f, 0.3f, 0.5f, 0.7f, 0.9f}};
+        cv::Mat image(3, 5, CV_32FC3);
+        for (int y = 0; y < 3; ++y)
+            for (int x = 0; x < 5; ++x)
+                image.at<cv::Vec3f>(y, x) = cv::Vec3f(v[y][x], 1.0f - v[y][x], 0.25f);
+        // Blocks: (0.0+0.2+0.4+0.6)/4 = 0.3; (0.4+0.6+0.0+0.2)/4 = 0.3;
+        // (1.0+0.0)/2 = 0.5; (0.1+0.3)/2 = 0.2; (0.5+0.7)/2 = 0.6; 0.9.
+        const float expected[3][5] = {{0.3f, 0.3f, 0.3f, 0.3f, 0.5f}, {0.3f, 0.3f, 0.3f, 0.3f, 0.5f}, {0.2f, 0.2f, 0.6f, 0.6f, 0.9f}};
+        const cv::Mat out = averageOverBlocks(image, 2);
+        for (int y = 0; y < 3; ++y)
+            for (int x = 0; x < 5; ++x) {
+                const cv::Vec3f got = out.at<cv::Vec3f>(y, x);
+                QVERIFY2(std::abs(got[0] - expected[y][x]) < 1e-6f && std::abs(got[1] - (1.0f - expected[y][x])) < 1e-6f
+                             && std::abs(got[2] - 0.25f) < 1e-6f,
+                         qPrintable(QStringLiteral("(%1, %2): %3").arg(y).arg(x).arg(got[0])));
+            }
+        QCOMPARE(cv::norm(averageOverBlocks(image, 1), image, cv::NORM_INF), 0.0);
+    }
+
+    // On the grid, a frame is never further from a real inbetween drawn on
+    // that grid: the block mean is the nearest single colour to the block's
+    // pixels. Cels of enlarged pixel art are put on the grid, line art and
+    // other cels are not, and the network of a paper preset never is.
+    void pixelArtInbetweensStayOnTheirGrid()
+    {
+        const cv::Mat target = enlargedPixelArt({16, 12}, 5, {80, 60}, 7);
+        cv::Mat predicted(target.size(), CV_32FC3);
+        cv::RNG(8).fill(predicted, cv::RNG::UNIFORM, cv::Scalar::all(0.0), cv::Scalar::all(1.0));
+        const cv::Mat snapped = averageOverBlocks(predicted, 5);
+        QVERIFY(cv::norm(snapped, target, cv::NORM_L2) < cv::norm(predicted, target, cv::NORM_L2));
+        QCOMPARE(pixelBlockSize({snapped}), 5);
+
+        const std::vector<cv::Mat> sprite = {enlargedPixelArt({16, 12}, 5, {80, 60}, 9), enlargedPixelArt({16, 12}, 5, {80, 60}, 10),
+                                             enlargedPixelArt({16, 12}, 5, {80, 60}, 11)};
+        int block = 0;
+        auto cels = onPixelGrid(std::make_unique<MotionInterpolator>(MotionInterpolator::forCut(sprite, DrawingMode::Cel)), sprite,
+                                DrawingMode::Cel, &block);
+        QCOMPARE(block, 5);
+        QCOMPARE(QString::fromStdString(cels->name()), QStringLiteral("motion"));
+        MotionInterpolator plain = MotionInterpolator::forCut(sprite, DrawingMode::Cel);
+        const std::vector<cv::Mat> quarters = cels->inbetweens(sprite[0], sprite[1], 4);
+        const std::vector<cv::Mat> unsnapped = plain.inbetweens(sprite[0], sprite[1], 4);
+        QCOMPARE(quarters.size(), size_t(3));
+        for (size_t k = 0; k < quarters.size(); ++k)
+            QCOMPARE(cv::norm(quarters[k], averageOverBlocks(unsnapped[k], 5), cv::NORM_INF), 0.0);
+        QCOMPARE(cv::norm(cels->interpolate(sprite[0], sprite[1]), averageOverBlocks(plain.interpolate(sprite[0], sprite[1]), 5),
+                          cv::NORM_INF),
+                 0.0);
+
+        auto lines = onPixelGrid(std::make_unique<MotionInterpolator>(DrawingMode::Scan, MotionSettings{}), sprite, DrawingMode::Scan,
+                                 &block);
+        QCOMPARE(block, 1);
+        QVERIFY(dynamic_cast<MotionInterpolator *>(lines.get()) != nullptr);
+        const std::vector<cv::Mat> drawn = {ringDrawing(50), ringDrawing(60), ringDrawing(70)};
+        auto drawnCels = onPixelGrid(std::make_unique<MotionInterpolator>(DrawingMode::Cel, MotionSettings{}), drawn, DrawingMode::Cel,
+                                     &block);
+        QCOMPARE(block, 1);
+        QVERIFY(dynamic_cast<MotionInterpolator *>(drawnCels.get()) != nullptr);
+
+        for (const char *preset : {"cell", "aligned"}) {
+            TrainingSettings s = *presetSettings(preset);
+            s.mode = DrawingMode::Cel;
+            s.network.shape.width = 0.125;
+            InbetweenNet net(s.network);
+            const InferenceOptions options = InferenceOptions::from(s);
+            auto network = onPixelGrid(std::make_unique<NetworkInterpolator>(net, torch::kCPU, Precision::Float32, TilingSettings{}, options),
+                                       sprite, options, &block);
+            const bool aligned = std::string(preset) == "aligned";
+            QCOMPARE(block, aligned ? 5 : 1);
+            QCOMPARE(dynamic_cast<PixelGridInterpolator *>(network.get()) != nullptr, aligned);
+        }
     }
 
     // The motion alone at ×4 makes every inbetween from the pair itself. A
