@@ -70,7 +70,7 @@ void CutSession::setSheet(Timesheet sheet, QString xdtsPath)
 void CutSession::setRhythm(int framesPerDrawing)
 {
     m_rhythm = std::clamp(framesPerDrawing, 1, 8);
-    m_sheet = Timesheet::onRhythm(drawingCount(), m_rhythm, m_sheet.fps > 0 ? m_sheet.fps : 24);
+    m_sheet = Timesheet::onRhythm(m_ids, m_rhythm, m_sheet.fps > 0 ? m_sheet.fps : 24);
     m_xdtsPath.clear();
     rebuildResult();
 }

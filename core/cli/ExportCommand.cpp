@@ -27,19 +27,30 @@ struct ExportCommandText {
     Q_DECLARE_TR_FUNCTIONS(Cli)
 };
 
-// The result's timing on ones: one column, the cut's drawings "1".."n" and
-// the inbetweens named as the studio names them (generatedDrawingName); a
+// The result's timing on ones: one column, the cut's drawings under the
+// ids their files give them (DrawingIds: A0001, A0003 → "1", "3"), and the
+// inbetweens named as the studio names them (generatedDrawingName); a
 // frame between two identical drawings shows the held drawing, since
 // nothing was generated there.
 Timesheet sheetOf(const GeneratedSequence &sequence, double fps)
 {
+    // frames.json names the drawing each frame follows; every drawing is
+    // the source of its own frame.
+    std::vector<std::filesystem::path> drawingFiles(size_t(std::max(0, sequence.drawingCount)));
+    for (const GeneratedFrame &frame : sequence.frames)
+        if (!frame.planned.generated() && frame.planned.source >= 0 && frame.planned.source < sequence.drawingCount)
+            drawingFiles[size_t(frame.planned.source)] = frame.sourceFile;
+    const bool named = std::none_of(drawingFiles.begin(), drawingFiles.end(), [](const auto &f) { return f.empty(); });
+    const DrawingIds ids(named ? drawingFiles : std::vector<std::filesystem::path>{});
+    auto idOf = [&](int index) { return named ? ids.idFor(index) : drawingIdForIndex(index); };
+
     Timesheet sheet;
     sheet.fps = int(std::lround(fps));
     sheet.duration = int(sequence.frames.size());
     Column &column = sheet.addColumn();
     for (size_t i = 0; i < sequence.frames.size(); ++i) {
         const PlannedFrame &planned = sequence.frames[i].planned;
-        const std::string from = drawingIdForIndex(planned.source);
+        const std::string from = idOf(planned.source);
         if (!planned.generated() || sequence.frames[i].hold) {
             column.cells[i] = Cell::ofDrawing(from);
             continue;
@@ -47,7 +58,7 @@ Timesheet sheetOf(const GeneratedSequence &sequence, double fps)
         Cell &cell = column.cells[i];
         cell = Cell::ofDrawing(generatedDrawingName(from, planned.fraction));
         cell.from = from;
-        cell.to = drawingIdForIndex(planned.source + 1);
+        cell.to = idOf(planned.source + 1);
         cell.fraction = planned.fraction;
     }
     return sheet;
@@ -78,7 +89,7 @@ Result<ProjectExport> exportOfProject(const std::filesystem::path &file, int col
     OpeningTiming timing = openingTiming(&project, project.cutFolder);
     if (!timing.notes.empty())
         return Status::badInput(timing.notes.front());
-    const Timesheet sheet = timing.sheet ? *timing.sheet : Timesheet::onRhythm(cut->count(), 1);
+    const Timesheet sheet = timing.sheet ? *timing.sheet : Timesheet::onRhythm(DrawingIds(cut->files), 1);
     auto result = resultTimesheet(sheet, project.generatedFactor);
     if (!result.ok())
         return Status::badInput(toStd(ExportCommandText::tr("%1: %2").arg(displayPath(file), QString::fromStdString(result.status().message))));

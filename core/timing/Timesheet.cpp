@@ -1,4 +1,5 @@
 #include "timing/Timesheet.h"
+
 #include "util/Text.h"
 
 #include <QCoreApplication>
@@ -6,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <map>
 #include <set>
 
@@ -386,7 +388,8 @@ std::vector<Exposure> Column::exposures() const
     return runs;
 }
 
-Timesheet Timesheet::onRhythm(int drawingCount, int framesPerDrawing, int fps)
+namespace {
+Timesheet sheetOnRhythm(int drawingCount, int framesPerDrawing, int fps, const std::function<std::string(int)> &idOf)
 {
     Timesheet sheet;
     sheet.fps = fps;
@@ -397,11 +400,22 @@ Timesheet Timesheet::onRhythm(int drawingCount, int framesPerDrawing, int fps)
         column.cells.reserve(size_t(fitting) * size_t(framesPerDrawing));
         for (int i = 0; i < fitting; ++i)
             for (int k = 0; k < framesPerDrawing; ++k)
-                column.cells.push_back(Cell::ofDrawing(drawingIdForIndex(i)));
+                column.cells.push_back(Cell::ofDrawing(idOf(i)));
     }
     sheet.duration = int(column.cells.size());
     sheet.columns.push_back(std::move(column));
     return sheet;
+}
+} // namespace
+
+Timesheet Timesheet::onRhythm(int drawingCount, int framesPerDrawing, int fps)
+{
+    return sheetOnRhythm(drawingCount, framesPerDrawing, fps, drawingIdForIndex);
+}
+
+Timesheet Timesheet::onRhythm(const DrawingIds &ids, int framesPerDrawing, int fps)
+{
+    return sheetOnRhythm(ids.count(), framesPerDrawing, fps, [&ids](int index) { return ids.idFor(index); });
 }
 
 Column &Timesheet::addColumn(std::string columnNameText)

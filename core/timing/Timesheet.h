@@ -11,6 +11,7 @@
 // Thread safety: plain values, no shared state; safe to copy across threads.
 // The free functions are reentrant.
 
+#include "timing/DrawingIds.h"
 #include "util/Status.h"
 
 #include <QJsonObject>
@@ -101,6 +102,10 @@ struct Timesheet {
     // below 1 gives an empty sheet; only the drawings that fit in
     // kMaxTimesheetFrames are placed.
     static Timesheet onRhythm(int drawingCount, int framesPerDrawing, int fps = 24);
+    // The same for a cut's drawings under the ids its files give them
+    // (DrawingIds): A0001, A0003, A0005 on twos is 1 1 3 3 5 5, as a key
+    // animator numbers drawings with gaps for the inbetweens to come.
+    static Timesheet onRhythm(const DrawingIds &ids, int framesPerDrawing, int fps = 24);
 
     // Appends a column of `duration` empty cells (default name: next letter).
     Column &addColumn(std::string columnName = {});

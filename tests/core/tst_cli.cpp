@@ -434,6 +434,31 @@ private Q_SLOTS:
         }
     }
 
+    // The exported sheet names drawings as the cut's files do: key drawings
+    // 0001, 0003, 0005 are 1, 3, 5 there, and their inbetweens 1b, 3b.
+    void exportKeepsTheCutsDrawingNumbers()
+    {
+        QTemporaryDir dir;
+        const QString cut = dir.filePath(QStringLiteral("keys"));
+        QDir().mkpath(cut);
+        const std::vector<cv::Mat> drawings = test::movingDisc({40, 36}, 3, 4, 4);
+        for (int i = 0; i < 3; ++i)
+            QVERIFY(saveDrawing(QDir(cut).filePath(QStringLiteral("%1.png").arg(2 * i + 1, 4, 10, QLatin1Char('0'))).toStdString(),
+                                drawings[size_t(i)]).ok());
+        const QString result = dir.filePath(QStringLiteral("result"));
+        auto r = generateMotionOnly(cut, result, QStringLiteral("2"), {});
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+        const QString seq = dir.filePath(QStringLiteral("seq"));
+        r = test::runCli({QStringLiteral("export"), result, QStringLiteral("--out"), seq, QStringLiteral("--prefix"), QStringLiteral("c")});
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+        auto sheet = readXdts(QDir(seq).filePath(QStringLiteral("c.xdts")).toStdString());
+        QVERIFY2(sheet.ok(), sheet.ok() ? "" : sheet.status().message.c_str());
+        const std::vector<std::string> expected = {"1", "1b", "3", "3b", "5"};
+        QCOMPARE(sheet->duration, 5);
+        for (int f = 0; f < 5; ++f)
+            QCOMPARE(sheet->columns[0].at(f).drawing, expected[size_t(f)]);
+    }
+
     // A project exports as its timesheet times it: the result's sheet, one
     // file per frame (or per drawing), inbetweens from where the window and
     // the farm keep them.

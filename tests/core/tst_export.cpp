@@ -441,7 +441,7 @@ private Q_SLOTS:
                     QCOMPARE(int(raw.at<cv::Vec4b>(y, x)[3]), 0);
                     ++paper;
                 }
-        QVERIFY(paper > source.total() / 4);
+        QVERIFY(paper > int(source.total() / 4));
         auto back = loadDrawing(s.destination / "frame_0003.png");
         QVERIFY(back.ok());
         QVERIFY(meanAbsDiff(*back, source) < 0.004);

@@ -91,6 +91,20 @@ private Q_SLOTS:
         QVERIFY(sheet.validate().ok());
     }
 
+    // A cut's own numbers: key drawings numbered with gaps for the
+    // inbetweens to come keep them on the sheet; files without distinct
+    // numbers are numbered in order.
+    void rhythmUnderTheCutsIds()
+    {
+        Timesheet sheet = Timesheet::onRhythm(DrawingIds({"A0001.png", "A0003.png", "A0005.png"}), 2, 30);
+        QCOMPARE(sheet.fps, 30);
+        QCOMPARE(textOf(sheet.columns[0]), QStringLiteral("1 1 3 3 5 5"));
+        QVERIFY(sheet.validate().ok());
+        sheet = Timesheet::onRhythm(DrawingIds({"pose.png", "wave.png"}), 1);
+        QCOMPARE(textOf(sheet.columns[0]), QStringLiteral("1 2"));
+        QCOMPARE(Timesheet::onRhythm(DrawingIds(), 2).duration, 0);
+    }
+
     void rhythmIsCappedAtTheFrameLimit()
     {
         const Timesheet sheet = Timesheet::onRhythm(60000, 2);

@@ -12,6 +12,7 @@
 #include "TrainingPanel.h"
 #include "TrainingWorker.h"
 
+#include "io/ImageIo.h"
 #include "project/Project.h"
 #include "timing/Xdts.h"
 #include "training/Trainer.h"
@@ -27,6 +28,8 @@
 #include <QSignalSpy>
 #include <QStandardPaths>
 #include <QTemporaryDir>
+#include "io/ImageIo.h"
+
 #include <QtTest>
 
 #include <opencv2/imgcodecs.hpp>
@@ -194,6 +197,37 @@ private Q_SLOTS:
         const cv::Moments ma = cv::moments(255 - first), mb = cv::moments(255 - second);
         const double halfway = 0.5 * (ma.m10 / ma.m00 + mb.m10 / mb.m00);
         QVERIFY2(std::abs(centre - halfway) < 1.5, qPrintable(QStringLiteral("%1 vs %2").arg(centre).arg(halfway)));
+    }
+
+    // Key drawings numbered with gaps (0001, 0003, 0005, the inbetweens
+    // 2 and 4 to come) keep their numbers on the sheet, and what Generate
+    // makes is found there: 1 1b 3 3b 5.
+    void keepsTheCutsDrawingNumbers()
+    {
+        const QString cut = m_dir.filePath(QStringLiteral("odd_numbers"));
+        const std::vector<cv::Mat> drawings = test::movingDisc(cv::Size(64, 64), 3, 8.0, 6);
+        QDir().mkpath(cut);
+        for (int i = 0; i < 3; ++i)
+            QVERIFY(saveDrawing(QDir(cut).filePath(QStringLiteral("%1.png").arg(2 * i + 1, 4, 10, QLatin1Char('0'))).toStdString(),
+                                drawings[size_t(i)]).ok());
+        MainWindow w(testOptions());
+        QVERIFY(showActive(w));
+        QVERIFY(openAndWait(w, cut));
+        const Column &own = w.session().sheet().columns.at(0);
+        QCOMPARE(QString::fromStdString(own.at(1).drawing), QStringLiteral("3"));
+        QCOMPARE(QString::fromStdString(own.at(2).drawing), QStringLiteral("5"));
+        QSignalSpy generated(&w, &MainWindow::generationFinished);
+        w.action(QStringLiteral("generate2"))->trigger();
+        QVERIFY(generated.wait(120000));
+        QCOMPARE(generated.takeFirst().first().value<GenerationOutcome>().kind, GenerationOutcome::Kind::Finished);
+        QCOMPARE(w.frameCount(), 5);
+        QCOMPARE(w.session().availableGeneratedCount(), 2);
+        w.setCurrentFrame(1);
+        QVERIFY2(w.viewer()->caption().contains(QStringLiteral("1b")), qPrintable(w.viewer()->caption()));
+        QVERIFY2(w.viewer()->caption().contains(tr("generated")), qPrintable(w.viewer()->caption()));
+        w.setCurrentFrame(3);
+        QVERIFY2(w.viewer()->caption().contains(QStringLiteral("3b")), qPrintable(w.viewer()->caption()));
+        QVERIFY2(!w.viewer()->caption().contains(QStringLiteral("not generated")), qPrintable(w.viewer()->caption()));
     }
 
     // The animator marks ○ on the sheet: refused on a drawing's own frame,
