@@ -1,5 +1,6 @@
 #include "project/Project.h"
 #include "io/AtomicFile.h"
+#include "io/Cut.h"
 #include "io/JsonText.h"
 #include "timing/Xdts.h"
 #include "training/TrainingSettings.h"
@@ -143,6 +144,39 @@ std::optional<TrainingSettings> Project::trainingSettings(std::string *error) co
     return TrainingSettings::fromJson(training, error);
 }
 
+namespace {
+
+// Sheets saved before a cut's drawings kept their files' numbers on the
+// sheet named them 1..n by position. Where such a sheet names a drawing
+// the cut lacks (key drawings 0001, 0003, 0005 saved as 1, 2, 3), every
+// cell is read as that position, marks kept. A sheet whose every drawing
+// the cut has is left as it is.
+void renumberPositionalSheet(Timesheet &sheet, const std::filesystem::path &cutFolder)
+{
+    auto files = listCutFolder(cutFolder);
+    if (!files.ok())
+        return; // the cut's own loading reports it
+    const DrawingIds ids(*files);
+    bool lacking = false;
+    for (const Column &column : sheet.columns)
+        for (const Cell &cell : column.cells) {
+            if (cell.isEmpty())
+                continue;
+            const int position = drawingIndexForId(cell.drawing);
+            if (cell.isGenerated() || position < 0 || position >= ids.count())
+                return; // not a sheet of positions
+            lacking = lacking || ids.indexFor(cell.drawing) < 0;
+        }
+    if (!lacking)
+        return;
+    for (Column &column : sheet.columns)
+        for (Cell &cell : column.cells)
+            if (!cell.isEmpty())
+                cell.drawing = ids.idFor(drawingIndexForId(cell.drawing));
+}
+
+} // namespace
+
 OpeningTiming openingTiming(const Project *project, const std::filesystem::path &cutFolder)
 {
     OpeningTiming timing;
@@ -160,8 +194,10 @@ OpeningTiming openingTiming(const Project *project, const std::filesystem::path 
         }
         timing.notes.push_back(sheet.status().message);
     }
-    if (project && project->timesheet)
+    if (project && project->timesheet) {
         timing.sheet = *project->timesheet;
+        renumberPositionalSheet(*timing.sheet, cutFolder);
+    }
     return timing;
 }
 

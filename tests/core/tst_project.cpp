@@ -118,6 +118,42 @@ private Q_SLOTS:
         QVERIFY(!loaded->trainingSettings().has_value());
     }
 
+    // A sheet saved when drawings were numbered by position (key drawings
+    // 0001, 0003, 0005 as 1, 2, 3) opens under the files' own numbers,
+    // its ○ kept; a sheet whose drawings the cut has is left alone.
+    void positionalSheetsOfOlderProjectsAreRenumbered()
+    {
+        QTemporaryDir dir;
+        const fs::path cut = pathOf(dir) / "keys";
+        fs::create_directories(cut);
+        for (const char *name : {"0001.png", "0003.png", "0005.png"})
+            writeText(cut / name, "not decoded here");
+        Project p;
+        p.cutFolder = cut;
+        Timesheet positional = Timesheet::onRhythm(3, 2);
+        positional.columns[0].cells[3].mark = CellMark::Tick1;
+        p.timesheet = positional;
+        OpeningTiming timing = openingTiming(&p, cut);
+        QVERIFY(timing.sheet);
+        const std::vector<std::string> expected = {"1", "1", "3", "3", "5", "5"};
+        for (int f = 0; f < 6; ++f)
+            QCOMPARE(timing.sheet->columns[0].at(f).drawing, expected[size_t(f)]);
+        QCOMPARE(timing.sheet->columns[0].at(3).mark, CellMark::Tick1);
+
+        // Already the files' numbers: unchanged (1 3 5, not 1 5 ...).
+        p.timesheet = Timesheet::onRhythm(DrawingIds({cut / "0001.png", cut / "0003.png", cut / "0005.png"}), 1);
+        timing = openingTiming(&p, cut);
+        QCOMPARE(timing.sheet->columns[0].at(1).drawing, std::string("3"));
+        QCOMPARE(timing.sheet->columns[0].at(2).drawing, std::string("5"));
+        // A drawing beyond the cut's count is not a position: left as written.
+        Timesheet other = Timesheet::onRhythm(3, 1);
+        other.columns[0].cells[2].drawing = "9";
+        p.timesheet = other;
+        timing = openingTiming(&p, cut);
+        QCOMPARE(timing.sheet->columns[0].at(1).drawing, std::string("2"));
+        QCOMPARE(timing.sheet->columns[0].at(2).drawing, std::string("9"));
+    }
+
     void movedWithItsCut()
     {
         QTemporaryDir dir, other;
