@@ -75,6 +75,7 @@ struct TrainedModel {
     double refinementScore = -1, baseScore = -1;
     int refinementTriplets = 0;
     TrainingSettings settings;  // as stored with the model
+    int pixelBlock = 1;         // the cut's pixel grid its frames are kept on (onPixelGrid); 1: none
     QString description;        // one line for the report
 };
 
@@ -144,7 +145,7 @@ Result<TrainedModel> trainModelForEvaluation(const std::vector<cv::Mat> &cutDraw
     const InferenceOptions inference = InferenceOptions::from(checkpoint->info().settings, checkpoint->info().refinementAccepted);
     model.interpolator = onPixelGrid(std::make_unique<NetworkInterpolator>(*net, options.device, options.settings.precision,
                                                                            TilingSettings{}, inference),
-                                     cutDrawings, inference);
+                                     cutDrawings, inference, &model.pixelBlock);
     if (options.otherPrecision) {
         const Precision other = options.settings.precision == Precision::Float32 ? Precision::BFloat16 : Precision::Float32;
         model.otherPrecision = std::make_unique<NamedInterpolator>(
@@ -383,13 +384,11 @@ int runEvaluate(const QStringList &arguments)
     // On the cut's pixel grid where it is enlarged pixel art, as generate
     // makes it; `motionUsed` keeps what the motion is for the report.
     const MotionInterpolator *motionUsed = motion.get();
-    int pixelBlock = 1;
+    int pixelBlock = model ? model->pixelBlock : 1;
     std::unique_ptr<Interpolator> motionAlone;
     if (motion) {
         const DrawingMode mode = motion->mode();
         motionAlone = onPixelGrid(std::move(motion), cutDrawings, mode, &pixelBlock);
-    } else if (model && model->settings.alignInputs && model->settings.mode == DrawingMode::Cel) {
-        pixelBlock = pixelBlockSize(cutDrawings);
     }
     if (motionAlone) {
         methods.push_back(motionAlone.get());

@@ -164,12 +164,7 @@ private Q_SLOTS:
 
         // 1 1 3 3 jumps from drawing 1 to 3: at ×2 the 1→3 inbetween is
         // not in the sequence, so it goes to extra/1_3_2.png.
-        Timesheet jump;
-        jump.duration = 4;
-        Column &column = jump.addColumn();
-        const char *ids[] = {"1", "1", "3", "3"};
-        for (int i = 0; i < 4; ++i)
-            column.cells[size_t(i)] = Cell::ofDrawing(ids[i]);
+        const Timesheet jump = test::sheetShowing({"1", "1", "3", "3"});
         const QString jumpFile = dir.filePath(QStringLiteral("jump.xdts"));
         QVERIFY(writeXdts(jumpFile.toStdString(), jump).ok());
         const QString layout = dir.filePath(QStringLiteral("layout"));
@@ -188,13 +183,8 @@ private Q_SLOTS:
 
         // A ○ a quarter of the way from 1 to 2: in the ×4 sequence already
         // (no extra/), beside the ×2 one as extra/1_2_1.png.
-        Timesheet marked;
-        marked.duration = 6;
-        Column &m = marked.addColumn();
-        const char *markedIds[] = {"1", "1", "1", "1", "2", "3"};
-        for (int i = 0; i < 6; ++i)
-            m.cells[size_t(i)] = Cell::ofDrawing(markedIds[i]);
-        m.cells[1].mark = CellMark::Tick1;
+        Timesheet marked = test::sheetShowing({"1", "1", "1", "1", "2", "3"});
+        marked.columns[0].cells[1].mark = CellMark::Tick1;
         const QString markedFile = dir.filePath(QStringLiteral("marked.xdts"));
         QVERIFY(writeXdts(markedFile.toStdString(), marked).ok());
         const QString marked4 = dir.filePath(QStringLiteral("marked4"));
@@ -275,12 +265,7 @@ private Q_SLOTS:
 
         // Held on twos with drawing 2 held three frames: 1 1 2 2 2 3 at ×2
         // gives 1 1 1b 2 2 2 2b 3, the inbetweens only between different drawings.
-        Timesheet held;
-        held.duration = 6;
-        Column &column = held.addColumn();
-        const char *heldIds[] = {"1", "1", "2", "2", "2", "3"};
-        for (int i = 0; i < 6; ++i)
-            column.cells[size_t(i)] = Cell::ofDrawing(heldIds[i]);
+        const Timesheet held = test::sheetShowing({"1", "1", "2", "2", "2", "3"});
         const QString heldFile = dir.filePath(QStringLiteral("c001.xdts"));
         QVERIFY(writeXdts(heldFile.toStdString(), held).ok());
         const QString onHolds = dir.filePath(QStringLiteral("on-holds"));
@@ -299,13 +284,8 @@ private Q_SLOTS:
 
         // On threes with one ○ on the second frame of drawing 1: only the
         // 1/4 inbetween it asks for, and the sheet keeps its 7 frames.
-        Timesheet marked;
-        marked.duration = 7;
-        Column &m = marked.addColumn();
-        const char *markedIds[] = {"1", "1", "1", "2", "2", "2", "3"};
-        for (int i = 0; i < 7; ++i)
-            m.cells[size_t(i)] = Cell::ofDrawing(markedIds[i]);
-        m.cells[1].mark = CellMark::Tick1;
+        Timesheet marked = test::sheetShowing({"1", "1", "1", "2", "2", "2", "3"});
+        marked.columns[0].cells[1].mark = CellMark::Tick1;
         const QString markedFile = dir.filePath(QStringLiteral("marked.xdts"));
         QVERIFY(writeXdts(markedFile.toStdString(), marked).ok());
         const QString atMarks = dir.filePath(QStringLiteral("at-marks"));
@@ -440,11 +420,7 @@ private Q_SLOTS:
     {
         QTemporaryDir dir;
         const QString cut = dir.filePath(QStringLiteral("keys"));
-        QDir().mkpath(cut);
-        const std::vector<cv::Mat> drawings = test::movingDisc({40, 36}, 3, 4, 4);
-        for (int i = 0; i < 3; ++i)
-            QVERIFY(saveDrawing(QDir(cut).filePath(QStringLiteral("%1.png").arg(2 * i + 1, 4, 10, QLatin1Char('0'))).toStdString(),
-                                drawings[size_t(i)]).ok());
+        test::writeCut(cut.toStdString(), test::movingDisc({40, 36}, 3, 4, 4), 2);
         const QString result = dir.filePath(QStringLiteral("result"));
         auto r = generateMotionOnly(cut, result, QStringLiteral("2"), {});
         QVERIFY2(r.exitCode == 0, qPrintable(r.err));
@@ -467,12 +443,7 @@ private Q_SLOTS:
         QTemporaryDir dir;
         const QString cut = dir.filePath(QStringLiteral("cut"));
         test::writeCut(cut.toStdString(), test::movingDisc({48, 40}, 3, 4, 5));
-        Timesheet jump; // 1 1 3 3; at ×2 the result is 1 1 1b 3 3
-        jump.duration = 4;
-        Column &column = jump.addColumn();
-        const char *ids[] = {"1", "1", "3", "3"};
-        for (int i = 0; i < 4; ++i)
-            column.cells[size_t(i)] = Cell::ofDrawing(ids[i]);
+        const Timesheet jump = test::sheetShowing({"1", "1", "3", "3"}); // at ×2 the result is 1 1 1b 3 3
         const QString sheetFile = QDir(cut).filePath(QStringLiteral("c001.xdts"));
         QVERIFY(writeXdts(sheetFile.toStdString(), jump).ok());
         const QString result = dir.filePath(QStringLiteral("result"));

@@ -163,14 +163,6 @@ private Q_SLOTS:
         QCOMPARE(sequenceFrameFor(2, 0, 2, 2), -1); // not consecutive drawings
 
         const DrawingIds ids({"1.png", "2.png", "3.png"});
-        const auto sheetOf = [](std::vector<std::string> drawings) {
-            Timesheet sheet;
-            sheet.duration = int(drawings.size());
-            Column &column = sheet.addColumn();
-            for (size_t i = 0; i < drawings.size(); ++i)
-                column.cells[i] = Cell::ofDrawing(drawings[i]);
-            return sheet;
-        };
         const auto summary = [](const SheetNeeds &needs) {
             std::vector<std::vector<int>> rows; // from, to, factor, quarters...
             for (const SheetInbetween &n : needs.inbetweens) {
@@ -180,25 +172,25 @@ private Q_SLOTS:
             return rows;
         };
         // Holds: nothing across them, each change once.
-        const Timesheet held = sheetOf({"1", "1", "2", "2", "2", "3"});
+        const Timesheet held = test::sheetShowing({"1", "1", "2", "2", "2", "3"});
         auto needs = sheetInbetweens(held, 2, ids, false);
         QVERIFY(needs.ok());
         QCOMPARE(summary(*needs), (std::vector<std::vector<int>>{{0, 1, 2, 2}, {1, 2, 2, 2}}));
         QVERIFY(sheetInbetweens(held, 2, ids, true)->inbetweens.empty()); // the ×2 sequence has both
         QCOMPARE(summary(*sheetInbetweens(held, 4, ids, false)), (std::vector<std::vector<int>>{{0, 1, 4, 1, 2, 3}, {1, 2, 4, 1, 2, 3}}));
         // 1 → 3 → 2: pairs the sequence lacks; 1 → 3 again is not asked twice.
-        const Timesheet jump = sheetOf({"1", "3", "2", "1", "3"});
+        const Timesheet jump = test::sheetShowing({"1", "3", "2", "1", "3"});
         QCOMPARE(summary(*sheetInbetweens(jump, 2, ids, true)), (std::vector<std::vector<int>>{{0, 2, 2, 2}, {2, 1, 2, 2}, {1, 0, 2, 2}}));
         // On threes with ○ on the 2nd and 3rd frames of drawing 1: 1/3 and
         // 2/3 of the way, the nearest quarters 1/4 and 3/4; nothing else.
-        Timesheet marked = sheetOf({"1", "1", "1", "2", "2", "2", "3"});
+        Timesheet marked = test::sheetShowing({"1", "1", "1", "2", "2", "2", "3"});
         marked.columns[0].cells[1].mark = CellMark::Tick1;
         marked.columns[0].cells[2].mark = CellMark::Tick1;
         QVERIFY(!sheetGeneratesWholeSequence(marked));
         QVERIFY(sheetGeneratesWholeSequence(held));
         QCOMPARE(summary(*sheetInbetweens(marked, 2, ids, false)), (std::vector<std::vector<int>>{{0, 1, 4, 1, 3}}));
         // A drawing the cut lacks is reported, not generated.
-        needs = sheetInbetweens(sheetOf({"1", "1", "7", "2"}), 2, ids, false);
+        needs = sheetInbetweens(test::sheetShowing({"1", "1", "7", "2"}), 2, ids, false);
         QVERIFY(needs.ok());
         QCOMPARE(needs->unknownDrawings, std::vector<std::string>{"7"});
         QVERIFY(needs->inbetweens.empty());

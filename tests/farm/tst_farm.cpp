@@ -347,12 +347,7 @@ private Q_SLOTS:
     {
         const QString cut = path(QStringLiteral("cuts/sheeted カット"));
         test::writeCut(cut.toStdString(), test::movingDisc(cv::Size(64, 64), 3, 4.0, 6));
-        Timesheet sheet; // 1 1 3 3: jumps from drawing 1 to 3
-        sheet.duration = 4;
-        Column &column = sheet.addColumn();
-        const char *ids[] = {"1", "1", "3", "3"};
-        for (int i = 0; i < 4; ++i)
-            column.cells[size_t(i)] = Cell::ofDrawing(ids[i]);
+        const Timesheet sheet = test::sheetShowing({"1", "1", "3", "3"}); // jumps from drawing 1 to 3
         const QString sheetFile = QDir(cut).filePath(QStringLiteral("c001.xdts"));
         QVERIFY(writeXdts(sheetFile.toStdString(), sheet).ok());
 
@@ -382,10 +377,7 @@ private Q_SLOTS:
         r = run({QStringLiteral("farm"), QStringLiteral("run-task"), root, QStringLiteral("1"), QStringLiteral("--threads"), QStringLiteral("1")});
         QCOMPARE(r.exitCode, 0);
         QCOMPARE(readJsonLines(QDir(folder).filePath(farm::trainLogFile())).size(), eventsBefore);
-        const char *backIds[] = {"3", "3", "1", "1"};
-        for (int i = 0; i < 4; ++i)
-            column.cells[size_t(i)] = Cell::ofDrawing(backIds[i]);
-        QVERIFY(writeXdts(sheetFile.toStdString(), sheet).ok());
+        QVERIFY(writeXdts(sheetFile.toStdString(), test::sheetShowing({"3", "3", "1", "1"})).ok());
         r = run({QStringLiteral("farm"), QStringLiteral("run-task"), root, QStringLiteral("1"), QStringLiteral("--threads"), QStringLiteral("1")});
         QVERIFY2(r.exitCode == 0, qPrintable(r.err));
         QVERIFY2(r.err.contains(QStringLiteral("changed")), qPrintable(r.err));

@@ -12,7 +12,6 @@
 #include "TrainingPanel.h"
 #include "TrainingWorker.h"
 
-#include "io/ImageIo.h"
 #include "project/Project.h"
 #include "timing/Xdts.h"
 #include "training/Trainer.h"
@@ -205,11 +204,7 @@ private Q_SLOTS:
     void keepsTheCutsDrawingNumbers()
     {
         const QString cut = m_dir.filePath(QStringLiteral("odd_numbers"));
-        const std::vector<cv::Mat> drawings = test::movingDisc(cv::Size(64, 64), 3, 8.0, 6);
-        QDir().mkpath(cut);
-        for (int i = 0; i < 3; ++i)
-            QVERIFY(saveDrawing(QDir(cut).filePath(QStringLiteral("%1.png").arg(2 * i + 1, 4, 10, QLatin1Char('0'))).toStdString(),
-                                drawings[size_t(i)]).ok());
+        test::writeCut(cut.toStdString(), test::movingDisc(cv::Size(64, 64), 3, 8.0, 6), 2);
         MainWindow w(testOptions());
         QVERIFY(showActive(w));
         QVERIFY(openAndWait(w, cut));

@@ -25,14 +25,24 @@ std::vector<cv::Mat> movingDisc(cv::Size size, int n, double step, double radius
     return out;
 }
 
-void writeCut(const std::filesystem::path &folder, const std::vector<cv::Mat> &drawings)
+void writeCut(const std::filesystem::path &folder, const std::vector<cv::Mat> &drawings, int numberStep)
 {
     std::filesystem::create_directories(folder);
     for (size_t i = 0; i < drawings.size(); ++i) {
         char name[32];
-        std::snprintf(name, sizeof name, "%04zu.png", i + 1);
+        std::snprintf(name, sizeof name, "%04zu.png", i * size_t(numberStep) + 1);
         saveDrawing(folder / name, drawings[i]);
     }
+}
+
+Timesheet sheetShowing(const std::vector<std::string> &drawings)
+{
+    Timesheet sheet;
+    sheet.duration = int(drawings.size());
+    Column &column = sheet.addColumn();
+    for (size_t i = 0; i < drawings.size(); ++i)
+        column.cells[i] = Cell::ofDrawing(drawings[i]);
+    return sheet;
 }
 
 QString cliPath()

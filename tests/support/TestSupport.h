@@ -2,6 +2,8 @@
 // Helpers shared by the tests: temporary folders, tiny synthetic drawings,
 // the CLI's path.
 
+#include "timing/Timesheet.h"
+
 #include <opencv2/core.hpp>
 
 #include <QString>
@@ -21,8 +23,12 @@ cv::Mat discDrawing(cv::Size size, double cx, double cy, double radius);
 // n drawings of a disc moving `step` pixels to the right per drawing.
 std::vector<cv::Mat> movingDisc(cv::Size size, int n, double step, double radius = 6);
 
-// Writes drawings as 0001.png ... into `folder` (created).
-void writeCut(const std::filesystem::path &folder, const std::vector<cv::Mat> &drawings);
+// Writes drawings as 0001.png ... into `folder` (created); with
+// `numberStep` 2, as key drawings 0001.png, 0003.png, 0005.png ...
+void writeCut(const std::filesystem::path &folder, const std::vector<cv::Mat> &drawings, int numberStep = 1);
+
+// A sheet of one column showing these drawings, one frame each.
+Timesheet sheetShowing(const std::vector<std::string> &drawings);
 
 // The `inbetween` binary built with the tests.
 QString cliPath();
