@@ -6,6 +6,7 @@
 #include "evaluation/Metrics.h"
 #include "generation/MotionAlignment.h"
 #include "generation/NetworkInterpolator.h"
+#include "generation/PixelGrid.h"
 #include "training/Loss.h"
 #include "training/Precision.h"
 #include "util/Text.h"
@@ -390,6 +391,9 @@ Status runTraining(const TrainingRequest &request, TrainingControl &control, con
             }
             return s;
         };
+        // The preview shows what Generate would make of the pair: a sprite's
+        // inbetween on its own pixel grid, as PixelGrid.h puts it there.
+        const int previewBlock = settings.alignInputs && settings.mode == DrawingMode::Cel ? pixelBlockSize(*request.drawings) : 1;
         auto preview = [&]() {
             torch::NoGradGuard noGrad;
             net->eval();
@@ -399,7 +403,8 @@ Status runTraining(const TrainingRequest &request, TrainingControl &control, con
             PrecisionScope precisionScope(settings.precision, request.device);
             const NetOutput out = net->forward(toTensor(a).to(request.device), toTensor(b).to(request.device));
             net->train();
-            callbacks.onPreview(info.iteration, cropTo(toMat(out.high), imageSize));
+            const cv::Mat predicted = cropTo(toMat(out.high), imageSize);
+            callbacks.onPreview(info.iteration, previewBlock > 1 ? averageOverBlocks(predicted, previewBlock) : predicted);
         };
 
         while (!control.stopRequested()) {

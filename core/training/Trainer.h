@@ -59,7 +59,8 @@ struct TrainingRequest {
 struct TrainingCallbacks {
     std::function<void(const TrainingProgress &)> onProgress;
     std::function<void(int64_t iteration, const std::filesystem::path &)> onCheckpoint;
-    // The model's prediction for the first triplet's inputs (full drawing).
+    // The model's prediction for the first triplet's inputs (full drawing),
+    // on a sprite's pixel grid where Generate puts it there (PixelGrid.h).
     std::function<void(int64_t iteration, const cv::Mat &)> onPreview;
     std::function<void(const std::string &)> onNote;
 };

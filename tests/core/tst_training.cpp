@@ -3,6 +3,7 @@
 #include "TestSupport.h"
 #include "generation/MotionAlignment.h"
 #include "generation/NetworkInterpolator.h"
+#include "generation/PixelGrid.h"
 #include "training/Checkpoint.h"
 #include "training/Trainer.h"
 
@@ -10,6 +11,7 @@
 #include <QtTest>
 
 #include <opencv2/core/utility.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include <algorithm>
 #include <fstream>
@@ -432,6 +434,44 @@ private Q_SLOTS:
 
     // The cel blend is kept with the model; files written before it existed
     // move cels whole, and a share outside [0, 1] is refused.
+    // The training preview is what Generate would make of its pair: on a
+    // sprite's pixel grid with the aligned preset, the network's own pixels
+    // with the paper's (whose output SPEC.md fixes).
+    void previewIsOnAPixelArtCutsGrid()
+    {
+        std::vector<cv::Mat> sprites;
+        for (const cv::Mat &small : test::movingDisc({24, 24}, 4, 3, 5)) {
+            cv::Mat enlarged;
+            cv::resize(small, enlarged, {}, 4, 4, cv::INTER_NEAREST);
+            sprites.push_back(enlarged);
+        }
+        const auto drawings = std::make_shared<const std::vector<cv::Mat>>(sprites);
+        auto previewOf = [&](const std::string &preset) {
+            TrainingRequest r;
+            r.drawings = drawings;
+            r.settings = *presetSettings(preset);
+            r.settings.network.shape.width = 0.125;
+            r.settings.cropWidth = r.settings.cropHeight = 48;
+            r.settings.batchSize = 2;
+            r.settings.mode = DrawingMode::Cel;
+            r.targetIterations = 2;
+            r.previewIntervalSeconds = 1e-9;
+            cv::Mat preview;
+            TrainingCallbacks cb;
+            cb.onPreview = [&](int64_t, const cv::Mat &image) { preview = image.clone(); };
+            TrainingControl control;
+            const Status s = runTraining(r, control, cb);
+            return s.ok() ? preview : cv::Mat();
+        };
+        const cv::Mat aligned = previewOf("aligned");
+        QVERIFY(!aligned.empty());
+        QCOMPARE(aligned.size(), sprites.front().size());
+        QCOMPARE(cv::norm(aligned, averageOverBlocks(aligned, 4), cv::NORM_INF), 0.0);
+        const cv::Mat paper = previewOf("cell");
+        QVERIFY(!paper.empty());
+        QVERIFY(cv::norm(paper, averageOverBlocks(paper, 4), cv::NORM_INF) > 1e-3);
+    }
+
     void motionWarpShareIsStored()
     {
         TrainingSettings settings = *presetSettings("aligned");
