@@ -12,6 +12,7 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QPushButton>
+#include <QSignalBlocker>
 #include <QSpinBox>
 #include <QStandardItemModel>
 #include <QVBoxLayout>
@@ -19,8 +20,8 @@
 namespace ib {
 
 ExportDialog::ExportDialog(const ExportChoice &initial, int frameCount, bool hasGenerated, bool mp4Available,
-                           const QString &mp4Why, int factor, QWidget *parent)
-    : QDialog(parent), m_frameCount(frameCount), m_mp4Available(mp4Available), m_mp4Why(mp4Why)
+                           const QString &mp4Why, int factor, const QString &columnName, QWidget *parent)
+    : QDialog(parent), m_frameCount(frameCount), m_columnName(columnName), m_mp4Available(mp4Available), m_mp4Why(mp4Why)
 {
     setWindowTitle(tr("Export"));
     auto *layout = new QVBoxLayout(this);
@@ -49,10 +50,13 @@ ExportDialog::ExportDialog(const ExportChoice &initial, int frameCount, bool has
     connect(browse, &QPushButton::clicked, this, &ExportDialog::browse);
 
     m_prefix = new QLineEdit(this);
+    m_prefix->setObjectName(QStringLiteral("prefix"));
     form->addRow(tr("File name prefix"), m_prefix);
     m_numbering = new QComboBox(this);
-    m_numbering->addItem(tr("Consecutive (0001, 0002, …)"));
-    m_numbering->addItem(tr("Frame position (gaps where frames are left out)"));
+    m_numbering->setObjectName(QStringLiteral("numbering"));
+    m_numbering->addItem(tr("Consecutive (0001, 0002, …)"), int(ExportNumbering::Consecutive));
+    m_numbering->addItem(tr("Frame position (gaps where frames are left out)"), int(ExportNumbering::FramePosition));
+    m_numbering->addItem(tr("Drawing names from the timesheet (0003, 0003b, …), each once"), int(ExportNumbering::DrawingName));
     form->addRow(tr("Numbering"), m_numbering);
 
     m_generated = new QCheckBox(factor > 0 ? tr("Include the generated inbetweens (the ×%1 result)").arg(factor)
@@ -112,6 +116,11 @@ ExportDialog::ExportDialog(const ExportChoice &initial, int frameCount, bool has
         updateControls();
     });
     connect(m_destination, &QLineEdit::textChanged, this, &ExportDialog::updateControls);
+    connect(m_prefix, &QLineEdit::textChanged, this, &ExportDialog::updateControls);
+    connect(m_numbering, &QComboBox::currentIndexChanged, this, [this] {
+        adjustPrefix();
+        updateControls();
+    });
     ExportChoice c = initial;
     if (!hasGenerated)
         c.includeGenerated = false;
@@ -123,7 +132,10 @@ void ExportDialog::setChoice(const ExportChoice &c)
     m_kind->setCurrentIndex(std::max(0, m_kind->findData(int(c.kind))));
     m_destination->setText(c.destination);
     m_prefix->setText(c.prefix);
-    m_numbering->setCurrentIndex(c.framePositionNumbers ? 1 : 0);
+    {
+        const QSignalBlocker keepPrefix(m_numbering); // the prefix is the choice's own
+        m_numbering->setCurrentIndex(std::max(0, m_numbering->findData(int(c.numbering))));
+    }
     m_originals->setChecked(c.includeOriginals);
     m_generated->setChecked(c.includeGenerated && m_generated->isEnabled());
     m_timing->setCurrentIndex(c.followTiming ? 0 : 1);
@@ -142,7 +154,7 @@ ExportChoice ExportDialog::choice() const
     c.kind = ExportChoice::Kind(m_kind->currentData().toInt());
     c.destination = m_destination->text().trimmed();
     c.prefix = m_prefix->text().trimmed().isEmpty() ? QStringLiteral("frame") : m_prefix->text().trimmed();
-    c.framePositionNumbers = m_numbering->currentIndex() == 1;
+    c.numbering = ExportNumbering(m_numbering->currentData().toInt());
     c.includeOriginals = m_originals->isChecked();
     c.includeGenerated = m_generated->isChecked();
     c.followTiming = m_timing->currentIndex() == 0;
@@ -211,6 +223,21 @@ void ExportDialog::adjustDestination()
     }
 }
 
+void ExportDialog::adjustPrefix()
+{
+    // Cels named after their drawings carry their column's name (A_0003b),
+    // as the timesheet names the column; numbered frames the usual "frame".
+    // Only the default prefixes are swapped: one the user typed stays.
+    const bool drawingNames = ExportNumbering(m_numbering->currentData().toInt()) == ExportNumbering::DrawingName;
+    const QString prefix = m_prefix->text().trimmed();
+    if (m_columnName.isEmpty())
+        return;
+    if (drawingNames && (prefix.isEmpty() || prefix == QLatin1String("frame")))
+        m_prefix->setText(m_columnName);
+    else if (!drawingNames && prefix == m_columnName)
+        m_prefix->setText(QStringLiteral("frame"));
+}
+
 void ExportDialog::updateControls()
 {
     const auto kind = ExportChoice::Kind(m_kind->currentData().toInt());
@@ -220,7 +247,8 @@ void ExportDialog::updateControls()
     m_prefix->setEnabled(sequence);
     m_numbering->setEnabled(sequence);
     m_originals->setEnabled(images);
-    m_timing->setEnabled(images);
+    const bool drawingNames = sequence && ExportNumbering(m_numbering->currentData().toInt()) == ExportNumbering::DrawingName;
+    m_timing->setEnabled(images && !drawingNames); // each drawing is written once either way
     m_transparent->setEnabled(images && kind != ExportChoice::Kind::Mp4); // MP4 has no alpha
     m_first->setEnabled(images);
     m_last->setEnabled(images);
@@ -228,9 +256,14 @@ void ExportDialog::updateControls()
     m_scale->setEnabled(movie);
     m_xdts->setEnabled(images);
     QString note;
-    if (sequence)
+    const QString prefix = m_prefix->text().trimmed().isEmpty() ? QStringLiteral("frame") : m_prefix->text().trimmed();
+    if (drawingNames)
+        note = tr("Each drawing is written once, named as the timesheet names it (%1_0003, %1_0003b …): the cels the XDTS "
+                  "refers to. They are written under temporary names first, so a failed export leaves earlier files as "
+                  "they were.").arg(prefix);
+    else if (sequence)
         note = tr("Files are named %1_0001 … in playback order; they are written under temporary names first, so a failed "
-                  "export leaves earlier files as they were.").arg(m_prefix->text().isEmpty() ? QStringLiteral("frame") : m_prefix->text());
+                  "export leaves earlier files as they were.").arg(prefix);
     else if (kind == ExportChoice::Kind::Mp4 && !m_mp4Available)
         note = m_mp4Why;
     else if (kind == ExportChoice::Kind::XdtsOnly)

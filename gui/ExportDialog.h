@@ -4,6 +4,8 @@
 // returns an ExportChoice value; the main window turns it into core export
 // calls on a worker. GUI thread only.
 
+#include "export/Export.h"
+
 #include <QDialog>
 #include <QString>
 
@@ -21,7 +23,7 @@ struct ExportChoice {
     Kind kind = Kind::PngSequence;
     QString destination;     // folder (sequences) or file (MP4, APNG, XDTS)
     QString prefix = QStringLiteral("frame");
-    bool framePositionNumbers = false; // numbers keep gaps where frames are left out
+    ExportNumbering numbering = ExportNumbering::Consecutive; // image sequences' file names
     bool includeOriginals = true;
     bool includeGenerated = true;      // the result (with inbetweens) or the original timing
     bool followTiming = true;          // one file per frame (holds repeated) or per drawing
@@ -38,8 +40,10 @@ class ExportDialog : public QDialog {
 public:
     // frameCount: frames of the result; hasGenerated: a generated result exists.
     // factor: the generated result's (×2 or ×4), 0 when there is none.
+    // columnName: the exported column's, the prefix offered for files
+    // named after their drawings.
     ExportDialog(const ExportChoice &initial, int frameCount, bool hasGenerated, bool mp4Available,
-                 const QString &mp4Why, int factor = 0, QWidget *parent = nullptr);
+                 const QString &mp4Why, int factor = 0, const QString &columnName = {}, QWidget *parent = nullptr);
 
     ExportChoice choice() const;
     void setChoice(const ExportChoice &choice);
@@ -51,8 +55,10 @@ private:
     void browse();
     void updateControls();
     void adjustDestination();
+    void adjustPrefix();
 
     int m_frameCount;
+    QString m_columnName;
     QComboBox *m_kind = nullptr;
     QLineEdit *m_destination = nullptr;
     QLineEdit *m_prefix = nullptr;

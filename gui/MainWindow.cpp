@@ -1574,7 +1574,11 @@ void MainWindow::showExportDialog()
     const Timesheet *result = m_session.resultSheet();
     const bool hasGenerated = result && m_session.availableGeneratedCount() > 0;
     const int frames = std::max(m_session.sheet().duration, result ? result->duration : 0);
-    ExportDialog dialog(initial, frames, hasGenerated, mp4State == 1, mp4Why, m_session.factor(), this);
+    const Timesheet &shown = m_session.sheet();
+    const QString columnName = shown.columns.empty()
+        ? QString()
+        : QString::fromStdString(shown.columns[size_t(std::clamp(m_column, 0, int(shown.columns.size()) - 1))].name);
+    ExportDialog dialog(initial, frames, hasGenerated, mp4State == 1, mp4Why, m_session.factor(), columnName, this);
     if (dialog.exec() != QDialog::Accepted)
         return;
     m_lastExport = dialog.choice();
@@ -1638,7 +1642,7 @@ bool MainWindow::startExport(const ExportChoice &choice)
         }
         st.destination = choice.destination.toStdString();
         st.prefix = choice.prefix.toStdString();
-        st.numbering = choice.framePositionNumbers ? ExportNumbering::FramePosition : ExportNumbering::Consecutive;
+        st.numbering = choice.numbering;
         st.firstFrame = std::max(0, choice.firstFrame - 1);
         st.lastFrame = choice.lastFrame <= 0 ? -1 : choice.lastFrame - 1;
         st.includeOriginals = choice.includeOriginals;

@@ -712,14 +712,6 @@ Run &apos;inbetween farm COMMAND --help&apos; for the options of a command.</sou
         <translation>png、tif（16 ビット）、apng、mp4 のいずれか。既定は png。</translation>
     </message>
     <message>
-        <source>Image sequence file names: PREFIX_0001.png ... (default frame).</source>
-        <translation>連番画像のファイル名: PREFIX_0001.png …（既定は frame）。</translation>
-    </message>
-    <message>
-        <source>consecutive (0001, 0002, ...) or position (each frame&apos;s place in the result); default consecutive.</source>
-        <translation>consecutive（0001、0002、… の通し番号）か position（結果の中でのフレームの位置）。既定は consecutive。</translation>
-    </message>
-    <message>
         <source>Only frames A to B of the result, counted from 1 (e.g. 5-20).</source>
         <translation>結果のフレーム A から B だけ（1 から数えます。例: 5-20）。</translation>
     </message>
@@ -762,10 +754,6 @@ Run &apos;inbetween farm COMMAND --help&apos; for the options of a command.</sou
     <message>
         <source>--format must be png, tif, apng or mp4</source>
         <translation>--format は png、tif、apng、mp4 のいずれかにしてください</translation>
-    </message>
-    <message>
-        <source>--numbering must be consecutive or position</source>
-        <translation>--numbering は consecutive か position にしてください</translation>
     </message>
     <message>
         <source>--frames needs a range A-B of frames counted from 1, such as 5-20</source>
@@ -972,6 +960,18 @@ Run &apos;inbetween COMMAND --help&apos; for the options of a command.</source>
     <message>
         <source>Pixel art enlarged %1×: each inbetween is averaged over its %1×%1 blocks</source>
         <translation>%1 倍に拡大したドット絵: 中割りは %1×%1 のブロックごとに平均</translation>
+    </message>
+    <message>
+        <source>Image sequence file names: PREFIX_0001.png ... (default frame; with --numbering drawing the column&apos;s name).</source>
+        <translation>連番画像のファイル名：PREFIX_0001.png …（既定は frame。--numbering drawing のときは列の名前）。</translation>
+    </message>
+    <message>
+        <source>consecutive (0001, 0002, ...), position (each frame&apos;s place in the result) or drawing (each drawing once, named as the timesheet names it: A_0003.png, A_0003b.png); default consecutive.</source>
+        <translation>consecutive（0001、0002、…）、position（結果の中での各フレームの位置）または drawing（各絵を一度ずつ、タイムシートの絵の名前で：A_0003.png、A_0003b.png）。既定は consecutive。</translation>
+    </message>
+    <message>
+        <source>--numbering must be consecutive, position or drawing</source>
+        <translation>--numbering には consecutive、position、drawing のいずれかを指定してください</translation>
     </message>
 </context>
 <context>
@@ -1186,6 +1186,14 @@ Run &apos;inbetween COMMAND --help&apos; for the options of a command.</source>
     <message>
         <source>An MP4 video cannot have transparent paper; export PNG, TIFF or APNG.</source>
         <translation>MP4 動画では紙を透明にできません。PNG、TIFF または APNG で書き出してください。</translation>
+    </message>
+    <message>
+        <source>Frame %1 shows drawing “%2”, whose name cannot be a file name; number the files instead.</source>
+        <translation>フレーム %1 の絵「%2」の名前はファイル名にできません。連番で書き出してください。</translation>
+    </message>
+    <message>
+        <source>Nothing to export: no cell of frames %1–%2 names a drawing.</source>
+        <translation>書き出すものがありません。フレーム %1–%2 には絵の入ったセルがありません。</translation>
     </message>
 </context>
 <context>
@@ -2055,6 +2063,14 @@ Run &apos;inbetween COMMAND --help&apos; for the options of a command.</source>
     <message>
         <source>Lines keep their darkness and colour over any background; pale paint becomes partly transparent too, so leave it off for painted cels</source>
         <translation>線はどの背景の上でも濃さと色を保ちます。淡い塗りも半透明になるため、仕上げ済みのセルでは使わないでください</translation>
+    </message>
+    <message>
+        <source>Drawing names from the timesheet (0003, 0003b, …), each once</source>
+        <translation>タイムシートの絵の名前（0003、0003b、…）、各絵一度ずつ</translation>
+    </message>
+    <message>
+        <source>Each drawing is written once, named as the timesheet names it (%1_0003, %1_0003b …): the cels the XDTS refers to. They are written under temporary names first, so a failed export leaves earlier files as they were.</source>
+        <translation>各絵を一度ずつ、タイムシートの絵の名前（%1_0003、%1_0003b …）で書き出します。XDTS が指すセルです。いったん仮の名前で書き出すので、書き出しに失敗しても以前のファイルはそのまま残ります。</translation>
     </message>
 </context>
 <context>

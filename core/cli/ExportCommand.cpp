@@ -111,8 +111,8 @@ int runExport(const QStringList &arguments)
     parser.addPositionalArgument(QStringLiteral("RESULT"), ExportCommandText::tr("Folder written by 'inbetween generate' (with frames.json), or a cut's project file (.ibproj) to export as its timesheet times it."));
     const QCommandLineOption out(QStringLiteral("out"), ExportCommandText::tr("Folder for an image sequence; the file for apng or mp4."), QStringLiteral("DEST"));
     const QCommandLineOption format(QStringLiteral("format"), ExportCommandText::tr("png, tif (16 bit), apng or mp4; default png."), QStringLiteral("F"), QStringLiteral("png"));
-    const QCommandLineOption prefix(QStringLiteral("prefix"), ExportCommandText::tr("Image sequence file names: PREFIX_0001.png ... (default frame)."), QStringLiteral("PREFIX"), QStringLiteral("frame"));
-    const QCommandLineOption numbering(QStringLiteral("numbering"), ExportCommandText::tr("consecutive (0001, 0002, ...) or position (each frame's place in the result); default consecutive."), QStringLiteral("N"), QStringLiteral("consecutive"));
+    const QCommandLineOption prefix(QStringLiteral("prefix"), ExportCommandText::tr("Image sequence file names: PREFIX_0001.png ... (default frame; with --numbering drawing the column's name)."), QStringLiteral("PREFIX"), QStringLiteral("frame"));
+    const QCommandLineOption numbering(QStringLiteral("numbering"), ExportCommandText::tr("consecutive (0001, 0002, ...), position (each frame's place in the result) or drawing (each drawing once, named as the timesheet names it: A_0003.png, A_0003b.png); default consecutive."), QStringLiteral("N"), QStringLiteral("consecutive"));
     const QCommandLineOption frames(QStringLiteral("frames"), ExportCommandText::tr("Only frames A to B of the result, counted from 1 (e.g. 5-20)."), QStringLiteral("A-B"));
     const QCommandLineOption inbetweensOnly(QStringLiteral("inbetweens-only"), ExportCommandText::tr("Leave the cut's own drawings out."));
     const QCommandLineOption fps(QStringLiteral("fps"), ExportCommandText::tr("Frame rate of the timesheet and previews (default 24)."), QStringLiteral("FPS"), QStringLiteral("24"));
@@ -153,8 +153,10 @@ int runExport(const QStringList &arguments)
     settings.prefix = parser.value(prefix).toStdString();
     if (parser.value(numbering) == QLatin1String("position"))
         settings.numbering = ExportNumbering::FramePosition;
+    else if (parser.value(numbering) == QLatin1String("drawing"))
+        settings.numbering = ExportNumbering::DrawingName;
     else if (parser.value(numbering) != QLatin1String("consecutive"))
-        return usageError(ExportCommandText::tr("--numbering must be consecutive or position"));
+        return usageError(ExportCommandText::tr("--numbering must be consecutive, position or drawing"));
     if (parser.isSet(frames)) {
         static const QRegularExpression range(QStringLiteral("^\\s*(\\d{1,9})\\s*-\\s*(\\d{1,9})\\s*$"));
         const auto match = range.match(parser.value(frames));
@@ -201,10 +203,19 @@ int runExport(const QStringList &arguments)
         auto sequence = readGeneratedSequence(resultArgument.toStdString());
         if (!sequence.ok())
             return report(sequence.status());
-        exportFrameList.reserve(sequence->frames.size());
-        for (const GeneratedFrame &frame : sequence->frames)
-            exportFrameList.push_back(ExportFrame::fromFile(frame.file, frame.planned.generated()));
         sheet = sheetOf(*sequence, settings.fps);
+        exportFrameList.reserve(sequence->frames.size());
+        for (size_t i = 0; i < sequence->frames.size(); ++i) {
+            const GeneratedFrame &frame = sequence->frames[i];
+            exportFrameList.push_back(ExportFrame::fromFile(frame.file, frame.planned.generated(), sheet.columns.front().cells[i].drawing));
+        }
+    }
+    // Cels named after their drawings belong to a column: the files carry
+    // its name (A_0003.png), as the XDTS names the column, unless --prefix
+    // says otherwise.
+    if (settings.numbering == ExportNumbering::DrawingName && !parser.isSet(prefix) && !sheet.columns.empty()) {
+        const int columnIndex = fromProject ? std::clamp(parser.value(column).toInt() - 1, 0, int(sheet.columns.size()) - 1) : 0;
+        settings.prefix = sheet.columns[size_t(columnIndex)].name;
     }
 
     std::filesystem::path xdtsPath;

@@ -42,9 +42,24 @@ std::string lower(std::string s)
 // Choosing the frames.
 
 struct Selected {
-    int position;  // index in the whole result (playback order)
-    int number;    // the number in its file name (image sequences)
+    int position;          // index in the whole result (playback order)
+    int number;            // the number in its file name (image sequences)
+    std::string drawing;   // ExportNumbering::DrawingName: the name it is written under
 };
+
+bool namesDrawings(const ExportSettings &s)
+{
+    return s.format == ExportFormat::ImageSequence && s.numbering == ExportNumbering::DrawingName;
+}
+
+// The number a drawing's name starts with ("12b" → 12), 0 when none.
+int leadingNumber(const std::string &drawing)
+{
+    int value = 0;
+    for (size_t i = 0; i < drawing.size() && i < 9 && std::isdigit(static_cast<unsigned char>(drawing[i])); ++i)
+        value = value * 10 + (drawing[i] - '0');
+    return value;
+}
 
 Result<std::vector<Selected>> selectFrames(const std::vector<ExportFrame> &frames, const ExportSettings &s)
 {
@@ -61,11 +76,32 @@ Result<std::vector<Selected>> selectFrames(const std::vector<ExportFrame> &frame
                                        .arg(n)));
     }
     std::vector<Selected> out;
+    std::set<std::string> named;
     for (int i = first; i <= last; ++i) {
-        if (!s.includeOriginals && !frames[size_t(i)].generated)
+        const ExportFrame &frame = frames[size_t(i)];
+        if (!s.includeOriginals && !frame.generated)
             continue;
+        if (namesDrawings(s)) {
+            // Each drawing once, where the sheet first shows it; a repeat
+            // (a hold, a cycle) is the same file.
+            if (frame.drawing.empty() || !named.insert(frame.drawing).second)
+                continue;
+            if (drawingFileName(s.prefix, frame.drawing, 1, s.extension).empty()) {
+                return Status::usage(toStd(ExportText::tr("Frame %1 shows drawing “%2”, whose name cannot be a file name; "
+                                                          "number the files instead.")
+                                               .arg(i + 1)
+                                               .arg(QString::fromStdString(frame.drawing))));
+            }
+            out.push_back({i, leadingNumber(frame.drawing), frame.drawing});
+            continue;
+        }
         const int number = s.numbering == ExportNumbering::FramePosition ? i + 1 : int(out.size()) + 1;
-        out.push_back({i, number});
+        out.push_back({i, number, {}});
+    }
+    if (out.empty() && namesDrawings(s)) {
+        return Status::usage(toStd(ExportText::tr("Nothing to export: no cell of frames %1–%2 names a drawing.")
+                                       .arg(first + 1)
+                                       .arg(last + 1)));
     }
     if (out.empty()) {
         return Status::usage(toStd(ExportText::tr("Nothing to export: frames %1–%2 are all original drawings and "
@@ -82,6 +118,22 @@ int digitsFor(int largestNumber, int minimum)
     for (int v = std::max(1, largestNumber); v >= 10; v /= 10)
         ++d;
     return std::max(d, std::clamp(minimum, 1, 9));
+}
+
+// Digits of the numbers in an image sequence's names: enough for the
+// largest, and at least what the settings ask.
+int sequenceDigits(const std::vector<Selected> &selected, const ExportSettings &s)
+{
+    int largest = 1;
+    for (const Selected &sel : selected)
+        largest = std::max(largest, sel.number);
+    return digitsFor(largest, s.digits);
+}
+
+std::string fileNameOf(const Selected &sel, const ExportSettings &s, int digits)
+{
+    return namesDrawings(s) ? drawingFileName(s.prefix, sel.drawing, digits, s.extension)
+                            : sequenceFileName(s.prefix, sel.number, digits, s.extension);
 }
 
 bool isSequenceExtension(const std::string &ext)
@@ -312,7 +364,7 @@ Result<ExportSummary> exportSequence(Job &job)
                                : ExportText::tr("a file of that name is in the way");
         return Status::failure(toStd(ExportText::tr("Cannot create the folder %1: %2").arg(displayPath(folder), why)));
     }
-    const int digits = digitsFor(job.selected.back().number, s.digits);
+    const int digits = sequenceDigits(job.selected, s);
     const int total = int(job.selected.size());
     std::vector<std::filesystem::path> finals, temps;
     auto cleanUp = [&] {
@@ -326,7 +378,7 @@ Result<ExportSummary> exportSequence(Job &job)
             cleanUp();
             return cancelledStatus();
         }
-        const std::filesystem::path final = folder / sequenceFileName(s.prefix, sel.number, digits, s.extension);
+        const std::filesystem::path final = folder / fileNameOf(sel, s, digits);
         auto image = frameImage(job.frames[size_t(sel.position)], sel.position);
         if (!image.ok()) {
             cleanUp();
@@ -379,7 +431,11 @@ Result<ExportSummary> exportSequence(Job &job)
                 || name.compare(0, head.size(), head) != 0
                 || name.compare(name.size() - s.extension.size(), s.extension.size(), s.extension) != 0)
                 continue;
-            const std::string middle = name.substr(head.size(), name.size() - head.size() - s.extension.size());
+            // The number, and at most one lowercase letter after it: the
+            // names this export writes (0003, 0003b), not other files.
+            std::string middle = name.substr(head.size(), name.size() - head.size() - s.extension.size());
+            if (!middle.empty() && std::islower(static_cast<unsigned char>(middle.back())))
+                middle.pop_back();
             if (middle.size() < size_t(std::clamp(s.digits, 1, 9))
                 || !std::all_of(middle.begin(), middle.end(), [](unsigned char c) { return std::isdigit(c); }))
                 continue;
@@ -681,7 +737,7 @@ Result<std::vector<ExportFrame>> framesOfSheetColumn(const Cut &cut, const Drawi
             const int index = ids.indexFor(cell.drawing);
             if (index < 0 || index >= cut.count())
                 return missing();
-            return ExportFrame::fromImage(cut.drawings[size_t(index)], false);
+            return ExportFrame::fromImage(cut.drawings[size_t(index)], false, cell.drawing);
         }
         const int from = ids.indexFor(cell.from);
         const int to = ids.indexFor(cell.to);
@@ -697,7 +753,7 @@ Result<std::vector<ExportFrame>> framesOfSheetColumn(const Cut &cut, const Drawi
                                               .arg(QString::fromStdString(cell.drawing),
                                                    file.empty() ? ExportText::tr("no result folder") : displayPath(file))
                                               .arg(factor)));
-        return ExportFrame::fromFile(file, true);
+        return ExportFrame::fromFile(file, true, cell.drawing);
     };
     std::vector<ExportFrame> frames;
     if (perFrame) {
@@ -742,6 +798,20 @@ cv::Mat whitePaperToAlpha(const cv::Mat &rgb)
     return rgba;
 }
 
+std::string drawingFileName(const std::string &prefix, const std::string &drawing, int digits, const std::string &extension)
+{
+    const auto safe = [](unsigned char c) { return std::isalnum(c) || c == '-' || c == '_'; };
+    if (drawing.empty() || drawing.size() > 64 || !std::all_of(drawing.begin(), drawing.end(), safe))
+        return {};
+    size_t numberEnd = 0;
+    while (numberEnd < drawing.size() && std::isdigit(static_cast<unsigned char>(drawing[numberEnd])))
+        ++numberEnd;
+    std::string name = drawing;
+    if (numberEnd > 0 && numberEnd <= 9)
+        name = sequenceFileName({}, leadingNumber(drawing), digits, {}) + drawing.substr(numberEnd);
+    return (prefix.empty() ? std::string() : prefix + "_") + name + extension;
+}
+
 std::string sequenceFileName(const std::string &prefix, int number, int digits, const std::string &extension)
 {
     char buffer[32];
@@ -759,10 +829,10 @@ std::vector<std::filesystem::path> plannedExportFiles(const std::vector<ExportFr
         return {};
     if (settings.format != ExportFormat::ImageSequence)
         return {settings.destination};
-    const int digits = digitsFor(selected->back().number, settings.digits);
+    const int digits = sequenceDigits(*selected, settings);
     std::vector<std::filesystem::path> out;
     for (const Selected &s : *selected)
-        out.push_back(settings.destination / sequenceFileName(settings.prefix, s.number, digits, settings.extension));
+        out.push_back(settings.destination / fileNameOf(s, settings, digits));
     return out;
 }
 

@@ -40,9 +40,19 @@ struct ExportFrame {
     cv::Mat image;                // CV_32FC3 RGB [0,1]; when empty, `path` is loaded
     std::filesystem::path path;   // a drawing file (any format loadDrawing reads)
     bool generated = false;       // false: one of the cut's own drawings
+    // The drawing the timesheet names here ("3", "3b"); empty for an empty
+    // cell and where no sheet names it. ExportNumbering::DrawingName files
+    // are named after it.
+    std::string drawing;
 
-    static ExportFrame fromImage(cv::Mat image, bool generated) { return {std::move(image), {}, generated}; }
-    static ExportFrame fromFile(std::filesystem::path path, bool generated) { return {{}, std::move(path), generated}; }
+    static ExportFrame fromImage(cv::Mat image, bool generated, std::string drawing = {})
+    {
+        return {std::move(image), {}, generated, std::move(drawing)};
+    }
+    static ExportFrame fromFile(std::filesystem::path path, bool generated, std::string drawing = {})
+    {
+        return {{}, std::move(path), generated, std::move(drawing)};
+    }
 };
 
 // The frames of a folder written by generateSequence() (0001.png ... in the
@@ -70,6 +80,12 @@ enum class ExportFormat {
 enum class ExportNumbering {
     Consecutive,    // 0001, 0002, ... in the order written (what sequence importers expect)
     FramePosition,  // the frame's position in the whole result, so gaps show what was left out
+    // Each drawing once, named as the timesheet names it (<prefix>_0003.png,
+    // <prefix>_0003b.png for cell "3b"): the folder of cels an XDTS of the
+    // same column refers to, as paint and compositing departments load it
+    // (with the column's name as prefix, A_0003.png). Frames no cell names
+    // (empty cells) are left out.
+    DrawingName,
 };
 
 struct ExportSettings {
@@ -82,9 +98,10 @@ struct ExportSettings {
     std::string extension = ".png";     // ".png" (8 bit) or ".tif"/".tiff" (16 bit)
     ExportNumbering numbering = ExportNumbering::Consecutive;
     int digits = 4;                     // at least; more when the numbers need them
-    // After a successful export, remove <prefix>_NNNN<extension> files left
-    // from an earlier, longer export into the same folder, so the folder
-    // holds exactly this sequence. Other files are never touched.
+    // After a successful export, remove <prefix>_NNNN<extension> files (and
+    // <prefix>_NNNNb<extension>, a drawing's name with a letter) left from
+    // an earlier, longer export into the same folder, so the folder holds
+    // exactly this sequence. Other files are never touched.
     bool removeStaleFrames = true;
 
     // Which frames: a range of the result in playback order (0-based,
@@ -146,6 +163,11 @@ cv::Mat whitePaperToAlpha(const cv::Mat &rgb);
 
 // <prefix>_<number, zero-padded to `digits`><extension>
 std::string sequenceFileName(const std::string &prefix, int number, int digits, const std::string &extension);
+
+// <prefix>_<drawing><extension>, the drawing's leading number zero-padded
+// to `digits` ("3b" → A_0003b.png). Empty when the name is not one a file
+// may carry as it is (only letters, digits, '-' and '_' are taken).
+std::string drawingFileName(const std::string &prefix, const std::string &drawing, int digits, const std::string &extension);
 
 // Whether this build's OpenCV can write MP4 (mp4v); `why` gets the reason
 // when it cannot. Tries a tiny file in the temporary folder.

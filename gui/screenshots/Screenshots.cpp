@@ -168,7 +168,8 @@ int main(int argc, char **argv)
     // 4. The export dialog.
     ExportChoice choice;
     choice.destination = QDir(w.session().dataFolder).filePath(QStringLiteral("export"));
-    ExportDialog dialog(choice, w.frameCount(), true, true, QString(), w.session().factor(), &w);
+    const QString column = w.session().sheet().columns.empty() ? QString() : QString::fromStdString(w.session().sheet().columns[0].name);
+    ExportDialog dialog(choice, w.frameCount(), true, true, QString(), w.session().factor(), column, &w);
     dialog.show();
     dialog.adjustSize();
     shoot(dialog, name("screenshot-export"));

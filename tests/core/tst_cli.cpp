@@ -433,6 +433,14 @@ private Q_SLOTS:
         QCOMPARE(sheet->duration, 5);
         for (int f = 0; f < 5; ++f)
             QCOMPARE(sheet->columns[0].at(f).drawing, expected[size_t(f)]);
+        // Named after their drawings, the files are the sheet's cells.
+        const QString cels = dir.filePath(QStringLiteral("cels"));
+        r = test::runCli({QStringLiteral("export"), result, QStringLiteral("--out"), cels, QStringLiteral("--numbering"), QStringLiteral("drawing")});
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+        QCOMPARE(QDir(cels).entryList({QStringLiteral("*.png")}, QDir::Files, QDir::Name),
+                 (QStringList{QStringLiteral("A_0001.png"), QStringLiteral("A_0001b.png"), QStringLiteral("A_0003.png"),
+                              QStringLiteral("A_0003b.png"), QStringLiteral("A_0005.png")}));
+        QVERIFY(QFileInfo::exists(QDir(cels).filePath(QStringLiteral("A.xdts"))));
     }
 
     // A project exports as its timesheet times it: the result's sheet, one
@@ -488,6 +496,21 @@ private Q_SLOTS:
         QCOMPARE(QDir(perDrawing).entryList({QStringLiteral("*.png")}).size(), 3);
         QVERIFY(same(perDrawing + QStringLiteral("/frame_0002.png"), result + QStringLiteral("/extra/1_3_2.png")));
         QVERIFY(same(perDrawing + QStringLiteral("/frame_0003.png"), cut + QStringLiteral("/0003.png")));
+
+        // Cels named as the sheet names them, under the column's name: the
+        // folder the XDTS written beside them refers to.
+        const QString cels = dir.filePath(QStringLiteral("cels"));
+        r = test::runCli({QStringLiteral("export"), projectFile, QStringLiteral("--out"), cels, QStringLiteral("--numbering"),
+                          QStringLiteral("drawing"), QStringLiteral("--progress"), QStringLiteral("none")});
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+        QCOMPARE(QDir(cels).entryList({QStringLiteral("*.png")}, QDir::Files, QDir::Name),
+                 (QStringList{QStringLiteral("A_0001.png"), QStringLiteral("A_0001b.png"), QStringLiteral("A_0003.png")}));
+        QVERIFY(same(cels + QStringLiteral("/A_0001b.png"), result + QStringLiteral("/extra/1_3_2.png")));
+        QVERIFY(same(cels + QStringLiteral("/A_0003.png"), cut + QStringLiteral("/0003.png")));
+        QVERIFY(QFileInfo::exists(QDir(cels).filePath(QStringLiteral("A.xdts"))));
+        r = test::runCli({QStringLiteral("export"), projectFile, QStringLiteral("--out"), cels, QStringLiteral("--numbering"),
+                          QStringLiteral("drawings")});
+        QCOMPARE(r.exitCode, 2);
 
         // A column the sheet lacks; --per-drawing without a project.
         r = test::runCli({QStringLiteral("export"), projectFile, QStringLiteral("--out"), dir.filePath(QStringLiteral("x")),

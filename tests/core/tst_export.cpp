@@ -140,6 +140,90 @@ private Q_SLOTS:
         QCOMPARE(QString::fromStdString(sequenceFileName("shot", 7, 4, ".png")), QStringLiteral("shot_0007.png"));
         QCOMPARE(QString::fromStdString(sequenceFileName("", 12, 4, ".tif")), QStringLiteral("0012.tif"));
         QCOMPARE(QString::fromStdString(sequenceFileName("a", 12345, 4, ".png")), QStringLiteral("a_12345.png"));
+        // Drawings' names: the leading number padded, the rest kept.
+        QCOMPARE(QString::fromStdString(drawingFileName("A", "3", 4, ".png")), QStringLiteral("A_0003.png"));
+        QCOMPARE(QString::fromStdString(drawingFileName("A", "3b", 4, ".png")), QStringLiteral("A_0003b.png"));
+        QCOMPARE(QString::fromStdString(drawingFileName("A", "012c", 4, ".tif")), QStringLiteral("A_0012c.tif"));
+        QCOMPARE(QString::fromStdString(drawingFileName("", "12345a", 4, ".png")), QStringLiteral("12345a.png"));
+        QCOMPARE(QString::fromStdString(drawingFileName("B", "pose_x", 4, ".png")), QStringLiteral("B_pose_x.png"));
+        // Names no file may carry as they are.
+        QVERIFY(drawingFileName("A", "", 4, ".png").empty());
+        QVERIFY(drawingFileName("A", "3/4", 4, ".png").empty());
+        QVERIFY(drawingFileName("A", "..", 4, ".png").empty());
+        QVERIFY(drawingFileName("A", "3 b", 4, ".png").empty());
+    }
+
+    // Cels named after their drawings: each drawing once where the sheet
+    // first shows it (holds and repeats are one file), empty cells left
+    // out, and the files' names those of the cells.
+    void filesNamedAfterTheirDrawings()
+    {
+        QTemporaryDir tmp;
+        const fs::path dir = tmp.path().toStdString();
+        auto frame = [](float v, bool generated, std::string drawing) {
+            return ExportFrame::fromImage(cv::Mat(4, 6, CV_32FC3, cv::Scalar::all(v)), generated, std::move(drawing));
+        };
+        // Sheet 1 1b 2 2 (hold) × (empty) 1 (a cycle back) 12.
+        const std::vector<ExportFrame> frames = {frame(0.1f, false, "1"), frame(0.3f, true, "1b"), frame(0.5f, false, "2"),
+                                                 frame(0.5f, false, "2"), frame(1.0f, false, ""),    frame(0.1f, false, "1"),
+                                                 frame(0.7f, false, "12")};
+        ExportSettings s;
+        s.destination = dir / "cels";
+        s.prefix = "A";
+        s.numbering = ExportNumbering::DrawingName;
+        auto r = exportFrames(frames, s);
+        QVERIFY2(r.ok(), r.status().message.c_str());
+        QCOMPARE(r->frameCount, 4);
+        const std::vector<std::string> expected = {"A_0001.png", "A_0001b.png", "A_0002.png", "A_0012.png"};
+        QCOMPARE(listFolder(s.destination), expected);
+        QCOMPARE(plannedExportFiles(frames, s), r->files);
+        auto back = loadDrawing(s.destination / "A_0001b.png");
+        QVERIFY(back.ok());
+        QVERIFY(meanAbsDiff(*back, frames[1].image) < 0.003);
+        back = loadDrawing(s.destination / "A_0012.png");
+        QVERIFY(back.ok());
+        QVERIFY(meanAbsDiff(*back, frames[6].image) < 0.003);
+
+        // Inbetweens only; the names stay the cells'. The drawings of the
+        // earlier export, with and without a letter, are stale now; a file
+        // with a longer word after the number is not ours and stays.
+        QVERIFY(writeFileAtomic(s.destination / "A_0002notes.png", std::string("keep me")).ok());
+        s.includeOriginals = false;
+        r = exportFrames(frames, s);
+        QVERIFY2(r.ok(), r.status().message.c_str());
+        QCOMPARE(listFolder(s.destination), (std::vector<std::string>{"A_0001b.png", "A_0002notes.png"}));
+
+        // A numbered export into the folder removes the lettered cels too:
+        // the folder then holds exactly the sequence.
+        s.includeOriginals = true;
+        s.numbering = ExportNumbering::Consecutive;
+        QVERIFY(exportFrames(frames, s).ok());
+        QCOMPARE(listFolder(s.destination).size(), size_t(8)); // A_0001 … A_0007 and the notes
+        QVERIFY(!fs::exists(s.destination / "A_0001b.png"));
+
+        // A name no file can carry, and a range where no cell names a
+        // drawing: usage errors naming the frame, nothing written.
+        std::vector<ExportFrame> unsafe = frames;
+        unsafe[2].drawing = "2/3";
+        s.destination = dir / "unsafe";
+        s.numbering = ExportNumbering::DrawingName;
+        r = exportFrames(unsafe, s);
+        QCOMPARE(r.status().code, StatusCode::UsageError);
+        QVERIFY2(QString::fromStdString(r.status().message).contains(QStringLiteral("Frame 3 shows drawing “2/3”")),
+                 r.status().message.c_str());
+        QVERIFY(!fs::exists(s.destination));
+        s.firstFrame = s.lastFrame = 4;
+        r = exportFrames(frames, s);
+        QCOMPARE(r.status().code, StatusCode::UsageError);
+        QVERIFY2(QString::fromStdString(r.status().message).contains(QStringLiteral("no cell of frames 5–5")), r.status().message.c_str());
+        // Only sequences are named so: an APNG keeps every frame.
+        s.firstFrame = 0;
+        s.lastFrame = -1;
+        s.format = ExportFormat::AnimatedPng;
+        s.destination = dir / "all.png";
+        r = exportFrames(frames, s);
+        QVERIFY2(r.ok(), r.status().message.c_str());
+        QCOMPARE(r->frameCount, 7);
     }
 
     // The frames a sheet column shows: per frame, holds repeated and empty

@@ -2,6 +2,7 @@
 // synthetic cut, step with keys, click the timesheet, train a little (start,
 // stop, close during training), generate ×2, export, and reopen the project.
 
+#include "ExportDialog.h"
 #include "ExportWorker.h"
 #include "FrameCache.h"
 #include "GenerationWorker.h"
@@ -18,6 +19,7 @@
 
 #include <QAction>
 #include <QComboBox>
+#include <QLineEdit>
 #include <QMenu>
 #include <QMessageBox>
 #include <QMimeData>
@@ -418,7 +420,7 @@ private Q_SLOTS:
 
             // Generated frames only, numbered by position; and an APNG.
             choice.includeOriginals = false;
-            choice.framePositionNumbers = true;
+            choice.numbering = ExportNumbering::FramePosition;
             choice.prefix = QStringLiteral("ib");
             choice.writeXdts = false;
             QVERIFY(w.startExport(choice));
@@ -442,12 +444,40 @@ private Q_SLOTS:
             choice.kind = ExportChoice::Kind::TiffSequence;
             choice.destination = m_dir.filePath(QStringLiteral("tiff"));
             choice.prefix = QStringLiteral("t");
-            choice.framePositionNumbers = false;
+            choice.numbering = ExportNumbering::Consecutive;
             choice.followTiming = false;
             QVERIFY(w.startExport(choice));
             QVERIFY(exported.wait(120000));
             QVERIFY(exported.takeFirst().first().value<ExportOutcome>().ok);
             QVERIFY(QFileInfo::exists(QDir(choice.destination).filePath(QStringLiteral("t_0009.tif"))));
+            // Cels named as the timesheet names them, with the XDTS that
+            // refers to them: every cell of the sheet is a file's name.
+            {
+                ExportChoice cels;
+                cels.kind = ExportChoice::Kind::PngSequence;
+                cels.destination = m_dir.filePath(QStringLiteral("cels"));
+                cels.prefix = QStringLiteral("A");
+                cels.numbering = ExportNumbering::DrawingName;
+                cels.writeXdts = true;
+                QVERIFY(w.startExport(cels));
+                QVERIFY(exported.wait(120000));
+                const auto celsOutcome = exported.takeFirst().first().value<ExportOutcome>();
+                QVERIFY2(celsOutcome.ok, qPrintable(celsOutcome.message));
+                const QStringList expected = {QStringLiteral("A_0001.png"), QStringLiteral("A_0001b.png"), QStringLiteral("A_0002.png"),
+                                              QStringLiteral("A_0002b.png"), QStringLiteral("A_0003.png"), QStringLiteral("A_0003b.png"),
+                                              QStringLiteral("A_0004.png"), QStringLiteral("A_0004b.png"), QStringLiteral("A_0005.png")};
+                QCOMPARE(QDir(cels.destination).entryList({QStringLiteral("*.png")}, QDir::Files, QDir::Name), expected);
+                auto celSheet = readXdts(QDir(cels.destination).filePath(QStringLiteral("A.xdts")).toStdString());
+                QVERIFY2(celSheet.ok(), celSheet.ok() ? "" : celSheet.status().message.c_str());
+                for (int f = 0; f < celSheet->duration; ++f) {
+                    const QString drawing = QString::fromStdString(celSheet->columns.at(0).at(f).drawing);
+                    const QString file = QStringLiteral("A_%1%2.png").arg(drawing.left(1).toInt(), 4, 10, QLatin1Char('0')).arg(drawing.mid(1));
+                    QVERIFY2(expected.contains(file), qPrintable(drawing));
+                }
+                // The in-between's file is the generated 1b itself.
+                QCOMPARE(QImage(QDir(cels.destination).filePath(QStringLiteral("A_0001b.png"))).convertToFormat(QImage::Format_RGB888),
+                         QImage(QDir(exportDir).filePath(QStringLiteral("c001_0002.png"))).convertToFormat(QImage::Format_RGB888));
+            }
             // Cancel Export: enabled while an export runs; cancelling a
             // re-export into the first folder leaves its files as they were
             // and no temporary files. (The core test cancels mid-sequence;
@@ -558,6 +588,34 @@ private Q_SLOTS:
     // only: a model of another network (quick, for an aligned run) comes
     // back as a failure naming it, and a cut with a model of its own offers
     // no choice.
+    // Files named after their drawings take the column's name as prefix
+    // (A_0003b), numbered frames "frame"; a prefix the user typed stays.
+    void exportDialogOffersTheColumnsNameForCels()
+    {
+        ExportChoice initial;
+        initial.destination = m_dir.filePath(QStringLiteral("dialog"));
+        ExportDialog dialog(initial, 9, true, true, QString(), 2, QStringLiteral("B"));
+        auto *numbering = dialog.findChild<QComboBox *>(QStringLiteral("numbering"));
+        auto *prefix = dialog.findChild<QLineEdit *>(QStringLiteral("prefix"));
+        QVERIFY(numbering && prefix);
+        QCOMPARE(prefix->text(), QStringLiteral("frame"));
+        numbering->setCurrentIndex(numbering->findData(int(ExportNumbering::DrawingName)));
+        QCOMPARE(prefix->text(), QStringLiteral("B"));
+        QCOMPARE(dialog.choice().numbering, ExportNumbering::DrawingName);
+        QCOMPARE(dialog.choice().prefix, QStringLiteral("B"));
+        QCOMPARE(ExportDialog::xdtsPathFor(dialog.choice()), QDir(initial.destination).filePath(QStringLiteral("B.xdts")));
+        numbering->setCurrentIndex(numbering->findData(int(ExportNumbering::Consecutive)));
+        QCOMPARE(prefix->text(), QStringLiteral("frame"));
+        prefix->setText(QStringLiteral("c012"));
+        numbering->setCurrentIndex(numbering->findData(int(ExportNumbering::DrawingName)));
+        QCOMPARE(prefix->text(), QStringLiteral("c012"));
+        // A saved choice comes back as it was, prefix included.
+        ExportChoice saved = dialog.choice();
+        ExportDialog again(saved, 9, true, true, QString(), 2, QStringLiteral("B"));
+        QCOMPARE(again.choice().numbering, ExportNumbering::DrawingName);
+        QCOMPARE(again.choice().prefix, QStringLiteral("c012"));
+    }
+
     void startsFromAnotherCutsModel()
     {
         const QString other = m_dir.filePath(QStringLiteral("other-quick.ibm"));
