@@ -131,6 +131,7 @@ TrainingPanel::TrainingPanel(QWidget *parent) : QWidget(parent)
     m_progress->setFormat(tr("Not started"));
     layout->addWidget(m_progress);
     m_figures = new QLabel(this);
+    m_figures->setObjectName(QStringLiteral("figures"));
     m_figures->setTextInteractionFlags(Qt::TextSelectableByMouse);
     layout->addWidget(m_figures);
     m_status = new QLabel(this);
@@ -235,6 +236,12 @@ void TrainingPanel::setTargetIterations(qint64 iterations) { m_iterations->setVa
 void TrainingPanel::setState(State state)
 {
     m_state = state;
+    // An open-ended run shows a busy bar; once it is over the bar must stop
+    // moving, or the panel looks as if it were still training.
+    if (state == State::Idle && m_progress->maximum() == 0) {
+        m_progress->setRange(0, 1000);
+        m_progress->setValue(0);
+    }
     updateButtons();
     switch (state) {
     case State::Running: m_progress->setFormat(tr("Training… %p%")); break;
@@ -315,7 +322,8 @@ void TrainingPanel::showProgress(const TrainingUpdate &u)
                            .arg(u.iteration)
                            .arg(u.iterationsPerSecond, 0, 'f', u.iterationsPerSecond < 10 ? 2 : 1)
                            .arg(clockText(u.etaSeconds))
-                           .arg(u.smoothedLoss, 0, 'g', 4));
+                           // No loss before the first iteration.
+                           .arg(u.smoothedLoss > 0 ? QString::number(u.smoothedLoss, 'g', 4) : QStringLiteral("–")));
     if (u.paused && m_state == State::Running)
         setState(State::Paused);
     if (!u.paused && u.iteration > 0 && u.loss > 0)

@@ -22,7 +22,9 @@
 #include <QLineEdit>
 #include <QMenu>
 #include <QMessageBox>
+#include <QLabel>
 #include <QMimeData>
+#include <QProgressBar>
 #include <QSettings>
 #include <QTimer>
 #include <QPushButton>
@@ -662,6 +664,34 @@ private Q_SLOTS:
         // correction on: the dock says the inbetweens will not use it.
         QVERIFY2(panel->statusText().contains(QStringLiteral("Training finished")) && panel->statusText().contains(QStringLiteral("too short")),
                  qPrintable(panel->statusText()));
+    }
+
+    // An open-ended run shows a busy bar and no loss before its first
+    // iteration; once it is over the bar stands still.
+    void trainingPanelAfterAnOpenEndedRun()
+    {
+        TrainingPanel panel;
+        panel.setState(TrainingPanel::State::Idle);
+        panel.setState(TrainingPanel::State::Running);
+        TrainingUpdate update; // no target, no budget: open-ended
+        update.smoothedLoss = -1;
+        panel.showProgress(update);
+        auto *bar = panel.findChild<QProgressBar *>();
+        auto *figures = panel.findChild<QLabel *>(QStringLiteral("figures"));
+        QVERIFY(bar && figures);
+        QCOMPARE(bar->maximum(), 0);
+        QVERIFY2(figures->text().endsWith(QStringLiteral("loss –")), qPrintable(figures->text()));
+        update.iteration = 10;
+        update.smoothedLoss = 0.0123;
+        panel.showProgress(update);
+        QVERIFY2(figures->text().endsWith(QStringLiteral("loss 0.0123")), qPrintable(figures->text()));
+        panel.setState(TrainingPanel::State::Stopping);
+        QCOMPARE(bar->maximum(), 0);
+        panel.setResumableIteration(10);
+        panel.setState(TrainingPanel::State::Idle);
+        QCOMPARE(bar->maximum(), 1000);
+        QCOMPARE(bar->value(), 0);
+        QCOMPARE(bar->format(), QStringLiteral("Saved model at iteration 10"));
     }
 
     void closingDuringTrainingAsks()
