@@ -27,10 +27,12 @@ ExportDialog::ExportDialog(const ExportChoice &initial, int frameCount, bool has
     auto *layout = new QVBoxLayout(this);
     auto *form = new QFormLayout;
     m_kind = new QComboBox(this);
+    m_kind->setObjectName(QStringLiteral("format"));
     m_kind->addItem(tr("Image sequence (PNG)"), int(ExportChoice::Kind::PngSequence));
     m_kind->addItem(tr("Image sequence (TIFF, 16 bit)"), int(ExportChoice::Kind::TiffSequence));
     m_kind->addItem(tr("Preview video (MP4)"), int(ExportChoice::Kind::Mp4));
     m_kind->addItem(tr("Animated PNG (APNG)"), int(ExportChoice::Kind::Apng));
+    m_kind->addItem(tr("Animated GIF (256 colours, for sharing)"), int(ExportChoice::Kind::Gif));
     m_kind->addItem(tr("Timesheet only (XDTS)"), int(ExportChoice::Kind::XdtsOnly));
     if (!mp4Available) {
         if (auto *model = qobject_cast<QStandardItemModel *>(m_kind->model())) {
@@ -71,6 +73,7 @@ ExportDialog::ExportDialog(const ExportChoice &initial, int frameCount, bool has
     m_timing->addItem(tr("One frame per drawing"));
     form->addRow(tr("Frames"), m_timing);
     m_transparent = new QCheckBox(tr("Transparent paper (white becomes alpha; for line art)"), this);
+    m_transparent->setObjectName(QStringLiteral("transparentPaper"));
     m_transparent->setToolTip(tr("Lines keep their darkness and colour over any background; pale paint becomes partly "
                                  "transparent too, so leave it off for painted cels"));
     form->addRow(QString(), m_transparent);
@@ -192,6 +195,9 @@ void ExportDialog::browse()
     case ExportChoice::Kind::Apng:
         picked = QFileDialog::getSaveFileName(this, tr("Animated PNG"), c.destination, tr("Animated PNG (*.png *.apng)"));
         break;
+    case ExportChoice::Kind::Gif:
+        picked = QFileDialog::getSaveFileName(this, tr("Animated GIF"), c.destination, tr("Animated GIF (*.gif)"));
+        break;
     case ExportChoice::Kind::XdtsOnly:
         picked = QFileDialog::getSaveFileName(this, tr("Timesheet"), c.destination, tr("XDTS timesheet (*.xdts)"));
         break;
@@ -208,6 +214,7 @@ void ExportDialog::adjustDestination()
     const QFileInfo info(dest);
     const QString wanted = kind == ExportChoice::Kind::Mp4 ? QStringLiteral("mp4")
                            : kind == ExportChoice::Kind::Apng ? QStringLiteral("png")
+                           : kind == ExportChoice::Kind::Gif ? QStringLiteral("gif")
                            : kind == ExportChoice::Kind::XdtsOnly ? QStringLiteral("xdts")
                                                                   : QString();
     if (!dest.isEmpty()) {
@@ -242,14 +249,15 @@ void ExportDialog::updateControls()
 {
     const auto kind = ExportChoice::Kind(m_kind->currentData().toInt());
     const bool sequence = kind == ExportChoice::Kind::PngSequence || kind == ExportChoice::Kind::TiffSequence;
-    const bool movie = kind == ExportChoice::Kind::Mp4 || kind == ExportChoice::Kind::Apng;
+    const bool movie = kind == ExportChoice::Kind::Mp4 || kind == ExportChoice::Kind::Apng || kind == ExportChoice::Kind::Gif;
     const bool images = kind != ExportChoice::Kind::XdtsOnly;
     m_prefix->setEnabled(sequence);
     m_numbering->setEnabled(sequence);
     m_originals->setEnabled(images);
     const bool drawingNames = sequence && ExportNumbering(m_numbering->currentData().toInt()) == ExportNumbering::DrawingName;
     m_timing->setEnabled(images && !drawingNames); // each drawing is written once either way
-    m_transparent->setEnabled(images && kind != ExportChoice::Kind::Mp4); // MP4 has no alpha
+    // MP4 has no alpha, GIF only on/off transparency.
+    m_transparent->setEnabled(images && kind != ExportChoice::Kind::Mp4 && kind != ExportChoice::Kind::Gif);
     m_first->setEnabled(images);
     m_last->setEnabled(images);
     m_fps->setEnabled(movie);

@@ -1,6 +1,6 @@
 #pragma once
 // The Export dialog: what to write (image sequence PNG/TIFF, MP4 preview,
-// APNG, and an XDTS timesheet of the result), where, and which frames. It
+// APNG, GIF, and an XDTS timesheet of the result), where, and which frames. It
 // returns an ExportChoice value; the main window turns it into core export
 // calls on a worker. GUI thread only.
 
@@ -19,9 +19,9 @@ class QSpinBox;
 namespace ib {
 
 struct ExportChoice {
-    enum class Kind { PngSequence, TiffSequence, Mp4, Apng, XdtsOnly };
+    enum class Kind { PngSequence, TiffSequence, Mp4, Apng, Gif, XdtsOnly };
     Kind kind = Kind::PngSequence;
-    QString destination;     // folder (sequences) or file (MP4, APNG, XDTS)
+    QString destination;     // folder (sequences) or file (MP4, APNG, GIF, XDTS)
     QString prefix = QStringLiteral("frame");
     ExportNumbering numbering = ExportNumbering::Consecutive; // image sequences' file names
     bool includeOriginals = true;

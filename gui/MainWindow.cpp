@@ -1638,6 +1638,7 @@ bool MainWindow::startExport(const ExportChoice &choice)
         case ExportChoice::Kind::TiffSequence: st.format = ExportFormat::ImageSequence; st.extension = ".tif"; break;
         case ExportChoice::Kind::Mp4: st.format = ExportFormat::Mp4Video; break;
         case ExportChoice::Kind::Apng: st.format = ExportFormat::AnimatedPng; break;
+        case ExportChoice::Kind::Gif: st.format = ExportFormat::AnimatedGif; break;
         case ExportChoice::Kind::XdtsOnly: break;
         }
         st.destination = choice.destination.toStdString();

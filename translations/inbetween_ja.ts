@@ -704,14 +704,6 @@ Run &apos;inbetween farm COMMAND --help&apos; for the options of a command.</sou
         <translation>--checkpoint-minutes には %1 分（1 秒）以上の数値を指定してください</translation>
     </message>
     <message>
-        <source>Folder for an image sequence; the file for apng or mp4.</source>
-        <translation>連番画像なら書き出すフォルダー、apng と mp4 なら書き出すファイル。</translation>
-    </message>
-    <message>
-        <source>png, tif (16 bit), apng or mp4; default png.</source>
-        <translation>png、tif（16 ビット）、apng、mp4 のいずれか。既定は png。</translation>
-    </message>
-    <message>
         <source>Only frames A to B of the result, counted from 1 (e.g. 5-20).</source>
         <translation>結果のフレーム A から B だけ（1 から数えます。例: 5-20）。</translation>
     </message>
@@ -722,10 +714,6 @@ Run &apos;inbetween farm COMMAND --help&apos; for the options of a command.</sou
     <message>
         <source>Frame rate of the timesheet and previews (default 24).</source>
         <translation>タイムシートとプレビューのフレームレート（既定は 24）。</translation>
-    </message>
-    <message>
-        <source>apng and mp4: scale of the preview, above 0 up to 1 (default 1).</source>
-        <translation>apng と mp4: プレビューの縮尺。0 より大きく 1 以下（既定は 1）。</translation>
     </message>
     <message>
         <source>Where to write the result&apos;s XDTS timesheet (default: next to the export).</source>
@@ -750,10 +738,6 @@ Run &apos;inbetween farm COMMAND --help&apos; for the options of a command.</sou
     <message>
         <source>--xdts and --no-xdts exclude each other</source>
         <translation>--xdts と --no-xdts は同時に指定できません</translation>
-    </message>
-    <message>
-        <source>--format must be png, tif, apng or mp4</source>
-        <translation>--format は png、tif、apng、mp4 のいずれかにしてください</translation>
     </message>
     <message>
         <source>--frames needs a range A-B of frames counted from 1, such as 5-20</source>
@@ -972,6 +956,22 @@ Run &apos;inbetween COMMAND --help&apos; for the options of a command.</source>
     <message>
         <source>--numbering must be consecutive, position or drawing</source>
         <translation>--numbering には consecutive、position、drawing のいずれかを指定してください</translation>
+    </message>
+    <message>
+        <source>Folder for an image sequence; the file for apng, gif or mp4.</source>
+        <translation>連番画像ならフォルダー、apng・gif・mp4 ならファイル。</translation>
+    </message>
+    <message>
+        <source>png, tif (16 bit), apng, gif (256 colours a frame) or mp4; default png.</source>
+        <translation>png、tif（16 ビット）、apng、gif（1 フレーム 256 色）または mp4。既定は png。</translation>
+    </message>
+    <message>
+        <source>apng, gif and mp4: scale of the preview, above 0 up to 1 (default 1).</source>
+        <translation>apng・gif・mp4: プレビューの縮尺。0 より大きく 1 以下（既定 1）。</translation>
+    </message>
+    <message>
+        <source>--format must be png, tif, apng, gif or mp4</source>
+        <translation>--format は png、tif、apng、gif、mp4 のいずれかにしてください</translation>
     </message>
 </context>
 <context>
@@ -1194,6 +1194,14 @@ Run &apos;inbetween COMMAND --help&apos; for the options of a command.</source>
     <message>
         <source>Nothing to export: no cell of frames %1–%2 names a drawing.</source>
         <translation>書き出すものがありません。フレーム %1–%2 には絵の入ったセルがありません。</translation>
+    </message>
+    <message>
+        <source>A GIF has no partial transparency, so it cannot have transparent paper; export PNG, TIFF or APNG.</source>
+        <translation>GIF は半透明を持てないため、紙を透明にできません。PNG、TIFF または APNG で書き出してください。</translation>
+    </message>
+    <message>
+        <source>A GIF is at most 65535 pixels across; frame %1 is %2×%3. Make the preview smaller.</source>
+        <translation>GIF の幅と高さは 65535 ピクセルまでです。フレーム %1 は %2×%3 です。プレビューを小さくしてください。</translation>
     </message>
 </context>
 <context>
@@ -2071,6 +2079,18 @@ Run &apos;inbetween COMMAND --help&apos; for the options of a command.</source>
     <message>
         <source>Each drawing is written once, named as the timesheet names it (%1_0003, %1_0003b …): the cels the XDTS refers to. They are written under temporary names first, so a failed export leaves earlier files as they were.</source>
         <translation>各絵を一度ずつ、タイムシートの絵の名前（%1_0003、%1_0003b …）で書き出します。XDTS が指すセルです。いったん仮の名前で書き出すので、書き出しに失敗しても以前のファイルはそのまま残ります。</translation>
+    </message>
+    <message>
+        <source>Animated GIF (256 colours, for sharing)</source>
+        <translation>アニメーション GIF（256 色、共有用）</translation>
+    </message>
+    <message>
+        <source>Animated GIF</source>
+        <translation>アニメーション GIF</translation>
+    </message>
+    <message>
+        <source>Animated GIF (*.gif)</source>
+        <translation>アニメーション GIF (*.gif)</translation>
     </message>
 </context>
 <context>

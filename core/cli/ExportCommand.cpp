@@ -1,7 +1,7 @@
 // `inbetween export`: a folder written by `inbetween generate`, or a cut's
 // project file (from the window or the farm), becomes what the next
-// department takes: a numbered PNG or 16-bit TIFF sequence, an animated PNG
-// or MP4 preview, and the result's XDTS timesheet.
+// department takes: a numbered PNG or 16-bit TIFF sequence, an animated PNG,
+// GIF or MP4 preview, and the result's XDTS timesheet.
 
 #include "cli/Commands.h"
 #include "cli/CommandSupport.h"
@@ -109,14 +109,14 @@ int runExport(const QStringList &arguments)
 {
     QCommandLineParser parser;
     parser.addPositionalArgument(QStringLiteral("RESULT"), ExportCommandText::tr("Folder written by 'inbetween generate' (with frames.json), or a cut's project file (.ibproj) to export as its timesheet times it."));
-    const QCommandLineOption out(QStringLiteral("out"), ExportCommandText::tr("Folder for an image sequence; the file for apng or mp4."), QStringLiteral("DEST"));
-    const QCommandLineOption format(QStringLiteral("format"), ExportCommandText::tr("png, tif (16 bit), apng or mp4; default png."), QStringLiteral("F"), QStringLiteral("png"));
+    const QCommandLineOption out(QStringLiteral("out"), ExportCommandText::tr("Folder for an image sequence; the file for apng, gif or mp4."), QStringLiteral("DEST"));
+    const QCommandLineOption format(QStringLiteral("format"), ExportCommandText::tr("png, tif (16 bit), apng, gif (256 colours a frame) or mp4; default png."), QStringLiteral("F"), QStringLiteral("png"));
     const QCommandLineOption prefix(QStringLiteral("prefix"), ExportCommandText::tr("Image sequence file names: PREFIX_0001.png ... (default frame; with --numbering drawing the column's name)."), QStringLiteral("PREFIX"), QStringLiteral("frame"));
     const QCommandLineOption numbering(QStringLiteral("numbering"), ExportCommandText::tr("consecutive (0001, 0002, ...), position (each frame's place in the result) or drawing (each drawing once, named as the timesheet names it: A_0003.png, A_0003b.png); default consecutive."), QStringLiteral("N"), QStringLiteral("consecutive"));
     const QCommandLineOption frames(QStringLiteral("frames"), ExportCommandText::tr("Only frames A to B of the result, counted from 1 (e.g. 5-20)."), QStringLiteral("A-B"));
     const QCommandLineOption inbetweensOnly(QStringLiteral("inbetweens-only"), ExportCommandText::tr("Leave the cut's own drawings out."));
     const QCommandLineOption fps(QStringLiteral("fps"), ExportCommandText::tr("Frame rate of the timesheet and previews (default 24)."), QStringLiteral("FPS"), QStringLiteral("24"));
-    const QCommandLineOption scale(QStringLiteral("scale"), ExportCommandText::tr("apng and mp4: scale of the preview, above 0 up to 1 (default 1)."), QStringLiteral("S"), QStringLiteral("1"));
+    const QCommandLineOption scale(QStringLiteral("scale"), ExportCommandText::tr("apng, gif and mp4: scale of the preview, above 0 up to 1 (default 1)."), QStringLiteral("S"), QStringLiteral("1"));
     const QCommandLineOption xdts(QStringLiteral("xdts"), ExportCommandText::tr("Where to write the result's XDTS timesheet (default: next to the export)."), QStringLiteral("FILE"));
     const QCommandLineOption noXdts(QStringLiteral("no-xdts"), ExportCommandText::tr("Do not write a timesheet."));
     const QCommandLineOption threads(QStringLiteral("threads"), ExportCommandText::tr("Threads for encoding images (default: physical cores)."), QStringLiteral("N"), QStringLiteral("0"));
@@ -145,10 +145,12 @@ int runExport(const QStringList &arguments)
         settings.extension = "." + kind.toStdString();
     } else if (kind == QLatin1String("apng")) {
         settings.format = ExportFormat::AnimatedPng;
+    } else if (kind == QLatin1String("gif")) {
+        settings.format = ExportFormat::AnimatedGif;
     } else if (kind == QLatin1String("mp4")) {
         settings.format = ExportFormat::Mp4Video;
     } else {
-        return usageError(ExportCommandText::tr("--format must be png, tif, apng or mp4"));
+        return usageError(ExportCommandText::tr("--format must be png, tif, apng, gif or mp4"));
     }
     settings.prefix = parser.value(prefix).toStdString();
     if (parser.value(numbering) == QLatin1String("position"))

@@ -1,4 +1,5 @@
 #include "export/Export.h"
+#include "export/Gif.h"
 #include "generation/SheetGeneration.h"
 #include "io/AtomicFile.h"
 #include "io/ImageIo.h"
@@ -19,6 +20,7 @@
 #include <cstring>
 #include <fcntl.h>
 #include <mutex>
+#include <optional>
 #include <set>
 #include <unistd.h>
 
@@ -160,8 +162,12 @@ Status validate(const ExportSettings &s)
         break;
     case ExportFormat::Mp4Video:
     case ExportFormat::AnimatedPng:
+    case ExportFormat::AnimatedGif:
         if (s.format == ExportFormat::Mp4Video && s.transparentPaper)
             return Status::usage(toStd(ExportText::tr("An MP4 video cannot have transparent paper; export PNG, TIFF or APNG.")));
+        if (s.format == ExportFormat::AnimatedGif && s.transparentPaper)
+            return Status::usage(toStd(ExportText::tr("A GIF has no partial transparency, so it cannot have transparent "
+                                                      "paper; export PNG, TIFF or APNG.")));
         if (!(s.fps > 0 && s.fps <= 1000)) {
             return Status::usage(toStd(ExportText::tr("The frame rate must be between 0 and 1000 frames per second, "
                                                       "not %1.").arg(s.fps)));
@@ -449,6 +455,45 @@ Result<ExportSummary> exportSequence(Job &job)
     return summary;
 }
 
+// A one-file export (APNG, GIF) put in place: written under a temporary
+// name, then renamed over the destination.
+Result<ExportSummary> writeWholeFile(Job &job, const std::vector<unsigned char> &bytes, int frameCount)
+{
+    const ExportSettings &s = job.settings;
+    std::error_code ec;
+    if (!s.destination.parent_path().empty())
+        std::filesystem::create_directories(s.destination.parent_path(), ec);
+    const std::filesystem::path temp = temporarySiblingFor(s.destination);
+    const Status w = job.fs.writeFile(temp, bytes);
+    if (!w.ok()) {
+        job.fs.remove(temp);
+        return Status::failure(toStd(ExportText::tr("Cannot export %1: it could not be written (%2). The earlier "
+                                                    "file is unchanged.")
+                                         .arg(displayPath(s.destination), QString::fromStdString(w.message))));
+    }
+    const Status r = job.fs.rename(temp, s.destination);
+    if (!r.ok()) {
+        job.fs.remove(temp);
+        return Status::failure(toStd(ExportText::tr("Cannot put %1 in place: %2")
+                                         .arg(displayPath(s.destination), QString::fromStdString(r.message))));
+    }
+    ExportSummary summary;
+    summary.files = {s.destination};
+    summary.frameCount = frameCount;
+    return summary;
+}
+
+Status differentSize(int position, cv::Size size, cv::Size first)
+{
+    return Status::badInput(toStd(ExportText::tr("Frame %1 is %2×%3 pixels but the first frame is %4×%5; "
+                                                 "an animation needs frames of one size.")
+                                      .arg(position + 1)
+                                      .arg(size.width)
+                                      .arg(size.height)
+                                      .arg(first.width)
+                                      .arg(first.height)));
+}
+
 Result<ExportSummary> exportApng(Job &job)
 {
     const ExportSettings &s = job.settings;
@@ -474,13 +519,7 @@ Result<ExportSummary> exportApng(Job &job)
         if (k == 0) {
             firstSize = bgr.size();
         } else if (bgr.size() != firstSize) {
-            return Status::badInput(toStd(ExportText::tr("Frame %1 is %2×%3 pixels but the first frame is %4×%5; "
-                                                         "an animation needs frames of one size.")
-                                              .arg(position + 1)
-                                              .arg(bgr.cols)
-                                              .arg(bgr.rows)
-                                              .arg(firstSize.width)
-                                              .arg(firstSize.height)));
+            return differentSize(position, bgr.size(), firstSize);
         }
         std::vector<unsigned char> png;
         EncodedPng parts;
@@ -533,28 +572,42 @@ Result<ExportSummary> exportApng(Job &job)
     putChunk(file, "IEND", nullptr, 0);
     if (cancelled(job.cancel))
         return cancelledStatus();
+    return writeWholeFile(job, file, total);
+}
 
-    std::error_code ec;
-    if (!s.destination.parent_path().empty())
-        std::filesystem::create_directories(s.destination.parent_path(), ec);
-    const std::filesystem::path temp = temporarySiblingFor(s.destination);
-    const Status w = job.fs.writeFile(temp, file);
-    if (!w.ok()) {
-        job.fs.remove(temp);
-        return Status::failure(toStd(ExportText::tr("Cannot export %1: it could not be written (%2). The earlier "
-                                                    "file is unchanged.")
-                                         .arg(displayPath(s.destination), QString::fromStdString(w.message))));
+Result<ExportSummary> exportGif(Job &job)
+{
+    const ExportSettings &s = job.settings;
+    const int total = int(job.selected.size());
+    const std::vector<int> delays = gifFrameDelays(s.fps, total);
+    std::optional<GifWriter> writer;
+    cv::Size firstSize;
+    report(job.callbacks, 0, total);
+    for (int k = 0; k < total; ++k) {
+        if (cancelled(job.cancel))
+            return cancelledStatus();
+        const int position = job.selected[size_t(k)].position;
+        auto image = frameImage(job.frames[size_t(position)], position);
+        if (!image.ok())
+            return image.status();
+        const cv::Mat bgr = toBgr8(*image, s.previewScale);
+        if (k == 0) {
+            if (bgr.cols > 65535 || bgr.rows > 65535) {
+                return Status::badInput(toStd(ExportText::tr("A GIF is at most 65535 pixels across; frame %1 is %2×%3. "
+                                                             "Make the preview smaller.")
+                                                  .arg(position + 1).arg(bgr.cols).arg(bgr.rows)));
+            }
+            firstSize = bgr.size();
+            writer.emplace(firstSize);
+        } else if (bgr.size() != firstSize) {
+            return differentSize(position, bgr.size(), firstSize);
+        }
+        writer->addFrame(bgr, delays[size_t(k)]);
+        report(job.callbacks, k + 1, total);
     }
-    const Status r = job.fs.rename(temp, s.destination);
-    if (!r.ok()) {
-        job.fs.remove(temp);
-        return Status::failure(toStd(ExportText::tr("Cannot put %1 in place: %2")
-                                         .arg(displayPath(s.destination), QString::fromStdString(r.message))));
-    }
-    ExportSummary summary;
-    summary.files = {s.destination};
-    summary.frameCount = total;
-    return summary;
+    if (cancelled(job.cancel))
+        return cancelledStatus();
+    return writeWholeFile(job, writer->finish(), total);
 }
 
 bool openVideoWriter(cv::VideoWriter &writer, const std::filesystem::path &path, double fps, cv::Size size)
@@ -881,6 +934,7 @@ Result<ExportSummary> exportFrames(const std::vector<ExportFrame> &frames, const
         switch (settings.format) {
         case ExportFormat::ImageSequence: return exportSequence(job);
         case ExportFormat::AnimatedPng: return exportApng(job);
+        case ExportFormat::AnimatedGif: return exportGif(job);
         case ExportFormat::Mp4Video: return exportMp4(job);
         }
     } catch (const std::bad_alloc &) {

@@ -1,6 +1,6 @@
 #pragma once
 // Exporting a generated result: an image sequence (PNG or TIFF), a preview
-// video (MP4) or an animated PNG.
+// video (MP4), an animated PNG or an animated GIF.
 //
 // Every export writes temporary files first next to the destination
 // ("<name>.part"; for MP4 "<stem>.part.mp4", as FFmpeg picks the container
@@ -75,6 +75,7 @@ enum class ExportFormat {
     ImageSequence,  // <prefix>_0001.png ... in a folder
     Mp4Video,       // one .mp4 file (MPEG-4 part 2, fourcc mp4v, through OpenCV/FFmpeg)
     AnimatedPng,    // one .png file (APNG, loops forever; plain viewers show frame 1)
+    AnimatedGif,    // one .gif file (loops forever; 256 colours a frame, for sharing a preview; export/Gif.h)
 };
 
 enum class ExportNumbering {
@@ -112,10 +113,10 @@ struct ExportSettings {
 
     // Image sequence and APNG: white paper written as transparency
     // (whitePaperToAlpha), for line art laid over colour or a background.
-    // An MP4 has no alpha and refuses it.
+    // An MP4 has no alpha and a GIF only on/off transparency: they refuse it.
     bool transparentPaper = false;
 
-    // Video / APNG.
+    // Video, APNG and GIF.
     double fps = 24.0;
     double previewScale = 1.0;          // (0, 1]: smaller previews of large scans
 };

@@ -400,10 +400,22 @@ private Q_SLOTS:
             QVERIFY(cv::norm(*overWhite, *generated, cv::NORM_INF) <= 2.0 / 255.0);
         }
 
+        // An animated GIF preview, with its timesheet beside it.
+        const QString gif = dir.filePath(QStringLiteral("export/preview.gif"));
+        r = test::runCli({QStringLiteral("export"), result, QStringLiteral("--out"), gif, QStringLiteral("--format"), QStringLiteral("gif")});
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+        {
+            QFile file(gif);
+            QVERIFY(file.open(QIODevice::ReadOnly));
+            QVERIFY(file.read(6) == "GIF89a");
+            QVERIFY(QFileInfo::exists(dir.filePath(QStringLiteral("export/preview.xdts"))));
+        }
+
         // Usage errors: exit code 2, nothing written.
         const QString unused = dir.filePath(QStringLiteral("unused"));
-        for (const QStringList &bad : {QStringList{QStringLiteral("--format"), QStringLiteral("gif")},
+        for (const QStringList &bad : {QStringList{QStringLiteral("--format"), QStringLiteral("bmp")},
                                        QStringList{QStringLiteral("--format"), QStringLiteral("mp4"), QStringLiteral("--transparent-paper")},
+                                       QStringList{QStringLiteral("--format"), QStringLiteral("gif"), QStringLiteral("--transparent-paper")},
                                        QStringList{QStringLiteral("--frames"), QStringLiteral("5-2")},
                                        QStringList{QStringLiteral("--frames"), QStringLiteral("10-20")},
                                        QStringList{QStringLiteral("--fps"), QStringLiteral("0")},

@@ -2,6 +2,7 @@
 // failure or a cancel leaves an earlier export exactly as it was.
 
 #include "export/Export.h"
+#include "export/Gif.h"
 #include "io/AtomicFile.h"
 #include "io/ImageIo.h"
 #include "synthetic/SyntheticAnimation.h"
@@ -14,6 +15,7 @@
 #include <opencv2/videoio.hpp>
 
 #include <cstring>
+#include <fstream>
 
 using namespace ib;
 namespace fs = std::filesystem;
@@ -559,6 +561,115 @@ private Q_SLOTS:
         r = exportFrames(frames, s);
         QCOMPARE(r.status().code, StatusCode::UsageError);
         QVERIFY(QString::fromStdString(r.status().message).contains(QStringLiteral("APNG")));
+        QVERIFY(!fs::exists(s.destination));
+    }
+
+    // GIF's LZW against the worked example of Matthew Flickinger's "What's
+    // in a GIF" (a 10×10 image of three colours, minimum code size 2), whose
+    // 22 bytes were worked out by hand there.
+    void gifLzwMatchesTheWorkedExample()
+    {
+        const char *rows[] = {"1111122222", "1111122222", "1111122222", "1110000222", "1110000222",
+                              "2220000111", "2220000111", "2222211111", "2222211111", "2222211111"};
+        std::vector<unsigned char> indices;
+        for (const char *row : rows)
+            for (const char *c = row; *c; ++c)
+                indices.push_back(static_cast<unsigned char>(*c - '0'));
+        const std::vector<unsigned char> expected = {0x8C, 0x2D, 0x99, 0x87, 0x2A, 0x1C, 0xDC, 0x33, 0xA0, 0x02, 0x75,
+                                                     0xEC, 0x95, 0xFA, 0xA8, 0xDE, 0x60, 0x8C, 0x04, 0x91, 0x4C, 0x01};
+        QCOMPARE(gifLzw(indices, 2), expected);
+        // Nothing but the clear and end codes: 100 then 101 in 3 bits.
+        QCOMPARE(gifLzw({}, 2), (std::vector<unsigned char>{0x2C}));
+    }
+
+    // Delays in hundredths: 24 fps adds up to a quarter second every six
+    // frames (4.17, 8.33, 12.5, 16.67, 20.83, 25 rounded); above 50 fps
+    // every frame gets the 2 browsers keep.
+    void gifDelaysKeepTheRunningTime()
+    {
+        QCOMPARE(gifFrameDelays(24, 6), (std::vector<int>{4, 4, 5, 4, 4, 4}));
+        QCOMPARE(gifFrameDelays(25, 3), (std::vector<int>{4, 4, 4}));
+        QCOMPARE(gifFrameDelays(12, 3), (std::vector<int>{8, 9, 8}));
+        QCOMPARE(gifFrameDelays(60, 3), (std::vector<int>{2, 2, 2}));
+    }
+
+    // Few colours are kept exactly; many become 256 near the originals.
+    void gifPalettes()
+    {
+        cv::Mat flat(8, 8, CV_8UC3, cv::Scalar(255, 255, 255));
+        flat(cv::Rect(0, 0, 4, 8)).setTo(cv::Scalar(40, 80, 200)); // BGR
+        flat.at<cv::Vec3b>(7, 7) = cv::Vec3b(0, 0, 0);
+        GifPalettedFrame p = paletteForGif(flat);
+        QCOMPARE(p.colours.size(), size_t(3));
+        QCOMPARE(p.colours[p.indices.at<unsigned char>(0, 0)], cv::Vec3b(200, 80, 40)); // RGB
+        QCOMPARE(p.colours[p.indices.at<unsigned char>(0, 7)], cv::Vec3b(255, 255, 255));
+        QCOMPARE(p.colours[p.indices.at<unsigned char>(7, 7)], cv::Vec3b(0, 0, 0));
+
+        // 64×64 of every red and green step of 4: 4096 colours.
+        cv::Mat ramp(64, 64, CV_8UC3);
+        for (int y = 0; y < 64; ++y)
+            for (int x = 0; x < 64; ++x)
+                ramp.at<cv::Vec3b>(y, x) = cv::Vec3b(128, uchar(y * 4), uchar(x * 4));
+        p = paletteForGif(ramp);
+        QCOMPARE(p.colours.size(), size_t(256));
+        int worst = 0;
+        for (int y = 0; y < 64; ++y)
+            for (int x = 0; x < 64; ++x) {
+                const cv::Vec3b c = p.colours[p.indices.at<unsigned char>(y, x)];
+                worst = std::max({worst, std::abs(c[0] - x * 4), std::abs(c[1] - y * 4), std::abs(c[2] - 128)});
+            }
+        // 256 boxes over a 64×64 grid of colours are 4×4 steps of 4: the
+        // mean is at most 8 away (and the 5-bit bins add at most 7).
+        QVERIFY2(worst <= 12, qPrintable(QString::number(worst)));
+    }
+
+    // The file's blocks as GIF89a lays them out: header, screen, the loop,
+    // then per frame its delay, descriptor and local colour table.
+    void gifStructure()
+    {
+        QTemporaryDir tmp;
+        const auto frames = sampleResult();
+        ExportSettings s;
+        s.format = ExportFormat::AnimatedGif;
+        s.destination = fs::path(tmp.path().toStdString()) / "preview.gif";
+        s.fps = 24;
+        auto r = exportFrames(frames, s);
+        QVERIFY2(r.ok(), r.status().message.c_str());
+        QCOMPARE(r->frameCount, int(frames.size()));
+        std::ifstream in(s.destination, std::ios::binary);
+        const std::vector<unsigned char> f((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+        QVERIFY(f.size() > 32);
+        QCOMPARE(std::string(f.begin(), f.begin() + 6), std::string("GIF89a"));
+        const int width = f[6] | f[7] << 8, height = f[8] | f[9] << 8;
+        QCOMPARE(width, frames[0].image.cols);
+        QCOMPARE(height, frames[0].image.rows);
+        size_t at = 13;
+        QCOMPARE(std::string(f.begin() + std::ptrdiff_t(at + 3), f.begin() + std::ptrdiff_t(at + 14)), std::string("NETSCAPE2.0"));
+        QCOMPARE(int(f[at + 16] | f[at + 17] << 8), 0); // loops forever
+        at += 19;
+        std::vector<int> delays;
+        while (at < f.size() && f[at] == 0x21 && f[at + 1] == 0xF9) {
+            delays.push_back(f[at + 4] | f[at + 5] << 8);
+            at += 8;
+            QCOMPARE(int(f[at]), 0x2C);
+            QCOMPARE(int(f[at + 5] | f[at + 6] << 8), width);
+            QCOMPARE(int(f[at + 9]), 0x87); // a local table of 256 colours
+            at += 10 + 256 * 3;
+            QCOMPARE(int(f[at]), 8); // LZW minimum code size
+            ++at;
+            while (f[at] != 0)
+                at += 1 + f[at];
+            ++at;
+        }
+        QCOMPARE(delays, gifFrameDelays(24, int(frames.size())));
+        QCOMPARE(at + 1, f.size());
+        QCOMPARE(int(f[at]), 0x3B);
+
+        // Only on/off transparency: transparent paper is refused.
+        s.transparentPaper = true;
+        s.destination = fs::path(tmp.path().toStdString()) / "paper.gif";
+        r = exportFrames(frames, s);
+        QCOMPARE(r.status().code, StatusCode::UsageError);
         QVERIFY(!fs::exists(s.destination));
     }
 

@@ -18,10 +18,12 @@
 #include "training/Trainer.h"
 
 #include <QAction>
+#include <QCheckBox>
 #include <QComboBox>
 #include <QLineEdit>
 #include <QMenu>
 #include <QMessageBox>
+#include <QImageReader>
 #include <QLabel>
 #include <QMimeData>
 #include <QProgressBar>
@@ -442,6 +444,15 @@ private Q_SLOTS:
             const QByteArray bytes = apng.readAll();
             QVERIFY(bytes.startsWith("\x89PNG"));
             QVERIFY(bytes.contains("acTL"));
+            // And an animated GIF of the same frames.
+            choice.kind = ExportChoice::Kind::Gif;
+            choice.destination = m_dir.filePath(QStringLiteral("preview.gif"));
+            QVERIFY(w.startExport(choice));
+            QVERIFY(exported.wait(120000));
+            QVERIFY(exported.takeFirst().first().value<ExportOutcome>().ok);
+            QImageReader gif(choice.destination);
+            QCOMPARE(gif.format(), QByteArray("gif"));
+            QCOMPARE(gif.imageCount(), 9);
             // A 16-bit TIFF sequence, one file per drawing (holds not repeated).
             choice.kind = ExportChoice::Kind::TiffSequence;
             choice.destination = m_dir.filePath(QStringLiteral("tiff"));
@@ -611,6 +622,18 @@ private Q_SLOTS:
         prefix->setText(QStringLiteral("c012"));
         numbering->setCurrentIndex(numbering->findData(int(ExportNumbering::DrawingName)));
         QCOMPARE(prefix->text(), QStringLiteral("c012"));
+        // An animated GIF: a .gif file, and no transparent paper (GIF has
+        // only on/off transparency).
+        auto *format = dialog.findChild<QComboBox *>(QStringLiteral("format"));
+        auto *transparent = dialog.findChild<QCheckBox *>(QStringLiteral("transparentPaper"));
+        QVERIFY(format && transparent);
+        QVERIFY(transparent->isEnabled());
+        format->setCurrentIndex(format->findData(int(ExportChoice::Kind::Gif)));
+        QCOMPARE(dialog.choice().kind, ExportChoice::Kind::Gif);
+        QCOMPARE(dialog.choice().destination, initial.destination + QStringLiteral(".gif"));
+        QVERIFY(!transparent->isEnabled());
+        format->setCurrentIndex(format->findData(int(ExportChoice::Kind::PngSequence)));
+        QCOMPARE(dialog.choice().destination, initial.destination);
         // A saved choice comes back as it was, prefix included.
         ExportChoice saved = dialog.choice();
         ExportDialog again(saved, 9, true, true, QString(), 2, QStringLiteral("B"));
