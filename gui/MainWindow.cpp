@@ -1567,10 +1567,7 @@ void MainWindow::showExportDialog()
         mp4State = mp4ExportAvailable(&why) ? 1 : 0;
         mp4Why = QString::fromStdString(why);
     }
-    ExportChoice initial = m_lastExport;
-    if (initial.destination.isEmpty())
-        initial.destination = QDir(m_session.dataFolder).filePath(QStringLiteral("export"));
-    initial.fps = m_session.sheet().fps;
+    const ExportChoice initial = suggestedExport();
     const Timesheet *result = m_session.resultSheet();
     const bool hasGenerated = result && m_session.availableGeneratedCount() > 0;
     const int frames = std::max(m_session.sheet().duration, result ? result->duration : 0);
@@ -1581,9 +1578,38 @@ void MainWindow::showExportDialog()
     ExportDialog dialog(initial, frames, hasGenerated, mp4State == 1, mp4Why, m_session.factor(), columnName, this);
     if (dialog.exec() != QDialog::Accepted)
         return;
-    m_lastExport = dialog.choice();
-    startExport(m_lastExport);
+    startExport(dialog.choice());
 }
+
+ExportChoice MainWindow::suggestedExport() const
+{
+    ExportChoice choice = m_lastExport;
+    if (m_session.isOpen()) {
+        if (choice.destination.isEmpty() || m_lastExportCut != m_session.folder())
+            choice.destination = QDir(m_session.dataFolder).filePath(QStringLiteral("export"));
+        choice.fps = m_session.sheet().fps;
+    }
+    return choice;
+}
+
+namespace {
+// Files an export would write over: its images (or its one file) and its
+// timesheet, where they exist already.
+QStringList filesReplacedBy(const ExportJob &job)
+{
+    QStringList existing;
+    std::vector<std::filesystem::path> planned;
+    if (job.writeImages)
+        planned = plannedExportFiles(job.frames, job.settings);
+    if (!job.xdtsPath.isEmpty())
+        planned.push_back(job.xdtsPath.toStdString());
+    std::error_code ec;
+    for (const auto &file : planned)
+        if (std::filesystem::exists(file, ec))
+            existing.push_back(QString::fromStdString(file.string()));
+    return existing;
+}
+} // namespace
 
 bool MainWindow::startExport(const ExportChoice &choice)
 {
@@ -1657,8 +1683,28 @@ bool MainWindow::startExport(const ExportChoice &choice)
         if (choice.kind == ExportChoice::Kind::PngSequence || choice.kind == ExportChoice::Kind::TiffSequence)
             QDir().mkpath(choice.destination);
     }
+    if (m_options.interactive) {
+        const QStringList replaced = filesReplacedBy(job);
+        if (!replaced.isEmpty()) {
+            const QString first = QDir::toNativeSeparators(replaced.front());
+            const auto answer = QMessageBox::question(
+                this, tr("Replace files?"),
+                tr("%n file(s) of this export are there already (%1). Replace them?", "", int(replaced.size())).arg(first),
+                QMessageBox::Yes | QMessageBox::No, QMessageBox::No);
+            if (answer != QMessageBox::Yes) {
+                setStatus(tr("Export cancelled; nothing was replaced"));
+                ExportOutcome o;
+                o.cancelled = true;
+                o.message = tr("Export cancelled; nothing was replaced");
+                Q_EMIT exportFinished(o);
+                return false;
+            }
+        }
+    }
     if (!m_export->start(std::move(job)))
         return fail(tr("An export is already running"));
+    m_lastExport = choice;
+    m_lastExportCut = m_session.folder();
     m_jobProgress->setVisible(true);
     m_jobProgress->setRange(0, 0);
     m_jobProgress->setFormat(tr("Exporting…"));

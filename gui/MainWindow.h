@@ -79,8 +79,13 @@ public:
     bool exportRunning() const;
     QAction *action(const QString &name) const;
 
-    // Export without the dialog (tests, scripts).
+    // Export without the dialog (tests, scripts). In an interactive window
+    // it first asks before replacing files that are already there.
     bool startExport(const ExportChoice &choice);
+    // What the Export dialog opens with: the last export's choices, and its
+    // destination only if it was of this cut (another cut's folder would
+    // have that cut's frames replaced); else this cut's own export folder.
+    ExportChoice suggestedExport() const;
     static QString findSampleCut(const QString &compiledPath = {});
 
 public Q_SLOTS:
@@ -201,6 +206,7 @@ private:
     QHash<QString, QAction *> m_actions;
     QActionGroup *m_rhythmGroup = nullptr;
     ExportChoice m_lastExport;
+    QString m_lastExportCut; // the cut folder m_lastExport was made for
 };
 
 } // namespace ib

@@ -2687,6 +2687,20 @@ Run &apos;inbetween COMMAND --help&apos; for the options of a command.</source>
         <source>Or export without the generated inbetweens (untick &quot;Include the generated inbetweens&quot;).</source>
         <translation>または中割りを含めずに書き出してください（「生成した中割りを含める」のチェックを外す）。</translation>
     </message>
+    <message>
+        <source>Replace files?</source>
+        <translation>ファイルを置き換えますか？</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n file(s) of this export are there already (%1). Replace them?</source>
+        <translation>
+            <numerusform>書き出すファイルのうち %n 個がすでにあります（%1）。置き換えますか？</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Export cancelled; nothing was replaced</source>
+        <translation>書き出しを取り消しました。何も置き換えていません</translation>
+    </message>
 </context>
 <context>
     <name>ib::OnionSkinPanel</name>

@@ -717,6 +717,60 @@ private Q_SLOTS:
         QCOMPARE(bar->format(), QStringLiteral("Saved model at iteration 10"));
     }
 
+    // An interactive export asks before it replaces files; the next
+    // export of the same cut is offered the same folder, another cut's
+    // its own.
+    void exportAsksBeforeReplacingAndSuggestsThisCutsFolder()
+    {
+        StudioOptions o = testOptions();
+        o.interactive = true;
+        MainWindow w(o);
+        QVERIFY(showActive(w));
+        QVERIFY(openAndWait(w, m_cut));
+        QSignalSpy exported(&w, &MainWindow::exportFinished);
+        ExportChoice choice;
+        choice.kind = ExportChoice::Kind::PngSequence;
+        choice.destination = m_dir.filePath(QStringLiteral("asked"));
+        choice.prefix = QStringLiteral("p");
+        choice.includeGenerated = false;
+        QVERIFY(w.startExport(choice)); // nothing there yet: no question
+        QVERIFY(exported.wait(120000));
+        QVERIFY(exported.takeFirst().first().value<ExportOutcome>().ok);
+        QCOMPARE(w.suggestedExport().destination, choice.destination);
+        const QString first = QDir(choice.destination).filePath(QStringLiteral("p_0001.png"));
+        QVERIFY(QFile::remove(first)); // so "No" can be seen to write nothing
+
+        QString asked;
+        auto answer = [&asked](QMessageBox::StandardButton button) {
+            QTimer::singleShot(200, [&asked, button] {
+                auto *box = qobject_cast<QMessageBox *>(QApplication::activeModalWidget());
+                QVERIFY(box);
+                asked = box->text();
+                box->button(button)->click();
+            });
+        };
+        answer(QMessageBox::No);
+        QVERIFY(!w.startExport(choice));
+        QVERIFY2(asked.contains(QStringLiteral("Replace them?")) && asked.contains(QStringLiteral("p_0002.png")), qPrintable(asked));
+        QCOMPARE(exported.size(), 1);
+        QVERIFY(exported.takeFirst().first().value<ExportOutcome>().cancelled);
+        QVERIFY(!QFileInfo::exists(first));
+        answer(QMessageBox::Yes);
+        QVERIFY(w.startExport(choice));
+        QVERIFY(exported.wait(120000));
+        QVERIFY(exported.takeFirst().first().value<ExportOutcome>().ok);
+        QVERIFY(QFileInfo::exists(first));
+
+        // Another cut: its own export folder, the other choices kept.
+        const QString other = m_dir.filePath(QStringLiteral("c009"));
+        test::writeCut(other.toStdString(), test::movingDisc(cv::Size(48, 32), 3, 6.0, 4));
+        QVERIFY(openAndWait(w, other));
+        const ExportChoice suggested = w.suggestedExport();
+        QVERIFY(suggested.destination != choice.destination);
+        QCOMPARE(suggested.destination, QDir(w.session().dataFolder).filePath(QStringLiteral("export")));
+        QCOMPARE(suggested.prefix, QStringLiteral("p"));
+    }
+
     void closingDuringTrainingAsks()
     {
         StudioOptions o = testOptions();
