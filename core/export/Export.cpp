@@ -494,16 +494,14 @@ Status differentSize(int position, cv::Size size, cv::Size first)
                                       .arg(first.height)));
 }
 
-Result<ExportSummary> exportApng(Job &job)
+// The frames of an animation (APNG, GIF) in order, as 8-bit previews of
+// one size, each handed to `take` with its index in the export and its
+// position in the result; cancelling is checked and progress reported
+// between frames.
+Status eachAnimationFrame(Job &job, const std::function<Status(int k, int position, const cv::Mat &bgr)> &take)
 {
     const ExportSettings &s = job.settings;
     const int total = int(job.selected.size());
-    std::uint16_t delayNum = 1, delayDen = 24;
-    frameDelay(s.fps, delayNum, delayDen);
-
-    std::vector<unsigned char> file(kPngSignature, kPngSignature + 8);
-    std::vector<unsigned char> firstIhdr;
-    std::uint32_t sequence = 0;
     cv::Size firstSize;
     report(job.callbacks, 0, total);
     for (int k = 0; k < total; ++k) {
@@ -516,11 +514,30 @@ Result<ExportSummary> exportApng(Job &job)
         // Transparent paper is made at full size, before the preview is
         // scaled, so a scaled preview's edges are those of the full one.
         const cv::Mat bgr = toBgr8(s.transparentPaper ? whitePaperToAlpha(*image) : *image, s.previewScale);
-        if (k == 0) {
+        if (k == 0)
             firstSize = bgr.size();
-        } else if (bgr.size() != firstSize) {
+        else if (bgr.size() != firstSize)
             return differentSize(position, bgr.size(), firstSize);
-        }
+        const Status taken = take(k, position, bgr);
+        if (!taken.ok())
+            return taken;
+        report(job.callbacks, k + 1, total);
+    }
+    if (cancelled(job.cancel))
+        return cancelledStatus();
+    return Status::success();
+}
+
+Result<ExportSummary> exportApng(Job &job)
+{
+    const int total = int(job.selected.size());
+    std::uint16_t delayNum = 1, delayDen = 24;
+    frameDelay(job.settings.fps, delayNum, delayDen);
+
+    std::vector<unsigned char> file(kPngSignature, kPngSignature + 8);
+    std::vector<unsigned char> firstIhdr;
+    std::uint32_t sequence = 0;
+    const Status framesWritten = eachAnimationFrame(job, [&](int k, int position, const cv::Mat &bgr) -> Status {
         std::vector<unsigned char> png;
         EncodedPng parts;
         bool encoded = false;
@@ -567,46 +584,33 @@ Result<ExportSummary> exportApng(Job &job)
                 putChunk(file, "fdAT", fdat.data(), fdat.size());
             }
         }
-        report(job.callbacks, k + 1, total);
-    }
+        return Status::success();
+    });
+    if (!framesWritten.ok())
+        return framesWritten;
     putChunk(file, "IEND", nullptr, 0);
-    if (cancelled(job.cancel))
-        return cancelledStatus();
     return writeWholeFile(job, file, total);
 }
 
 Result<ExportSummary> exportGif(Job &job)
 {
-    const ExportSettings &s = job.settings;
     const int total = int(job.selected.size());
-    const std::vector<int> delays = gifFrameDelays(s.fps, total);
+    const std::vector<int> delays = gifFrameDelays(job.settings.fps, total);
     std::optional<GifWriter> writer;
-    cv::Size firstSize;
-    report(job.callbacks, 0, total);
-    for (int k = 0; k < total; ++k) {
-        if (cancelled(job.cancel))
-            return cancelledStatus();
-        const int position = job.selected[size_t(k)].position;
-        auto image = frameImage(job.frames[size_t(position)], position);
-        if (!image.ok())
-            return image.status();
-        const cv::Mat bgr = toBgr8(*image, s.previewScale);
+    const Status framesWritten = eachAnimationFrame(job, [&](int k, int position, const cv::Mat &bgr) -> Status {
         if (k == 0) {
             if (bgr.cols > 65535 || bgr.rows > 65535) {
                 return Status::badInput(toStd(ExportText::tr("A GIF is at most 65535 pixels across; frame %1 is %2×%3. "
                                                              "Make the preview smaller.")
                                                   .arg(position + 1).arg(bgr.cols).arg(bgr.rows)));
             }
-            firstSize = bgr.size();
-            writer.emplace(firstSize);
-        } else if (bgr.size() != firstSize) {
-            return differentSize(position, bgr.size(), firstSize);
+            writer.emplace(bgr.size());
         }
         writer->addFrame(bgr, delays[size_t(k)]);
-        report(job.callbacks, k + 1, total);
-    }
-    if (cancelled(job.cancel))
-        return cancelledStatus();
+        return Status::success();
+    });
+    if (!framesWritten.ok())
+        return framesWritten;
     return writeWholeFile(job, writer->finish(), total);
 }
 
