@@ -12,12 +12,64 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QPushButton>
+#include <QSettings>
 #include <QSignalBlocker>
 #include <QSpinBox>
 #include <QStandardItemModel>
 #include <QVBoxLayout>
 
 namespace ib {
+
+namespace {
+// Settings keep names, not enum values, so a later order still reads them.
+const std::pair<ExportChoice::Kind, const char *> kKindNames[] = {
+    {ExportChoice::Kind::PngSequence, "png"}, {ExportChoice::Kind::TiffSequence, "tif"}, {ExportChoice::Kind::Mp4, "mp4"},
+    {ExportChoice::Kind::Apng, "apng"},       {ExportChoice::Kind::Gif, "gif"},          {ExportChoice::Kind::XdtsOnly, "xdts"}};
+const std::pair<ExportNumbering, const char *> kNumberingNames[] = {
+    {ExportNumbering::Consecutive, "consecutive"}, {ExportNumbering::FramePosition, "position"}, {ExportNumbering::DrawingName, "drawing"}};
+} // namespace
+
+void saveExportChoice(QSettings &settings, const ExportChoice &c)
+{
+    for (const auto &[kind, name] : kKindNames)
+        if (kind == c.kind)
+            settings.setValue(QStringLiteral("export/format"), QLatin1String(name));
+    for (const auto &[numbering, name] : kNumberingNames)
+        if (numbering == c.numbering)
+            settings.setValue(QStringLiteral("export/numbering"), QLatin1String(name));
+    settings.setValue(QStringLiteral("export/prefix"), c.prefix);
+    settings.setValue(QStringLiteral("export/originals"), c.includeOriginals);
+    settings.setValue(QStringLiteral("export/generated"), c.includeGenerated);
+    settings.setValue(QStringLiteral("export/followTiming"), c.followTiming);
+    settings.setValue(QStringLiteral("export/transparentPaper"), c.transparentPaper);
+    settings.setValue(QStringLiteral("export/previewScale"), c.previewScale);
+    settings.setValue(QStringLiteral("export/xdts"), c.writeXdts);
+}
+
+ExportChoice restoredExportChoice(const QSettings &settings)
+{
+    ExportChoice c;
+    const QString format = settings.value(QStringLiteral("export/format")).toString();
+    for (const auto &[kind, name] : kKindNames)
+        if (format == QLatin1String(name))
+            c.kind = kind;
+    const QString numbering = settings.value(QStringLiteral("export/numbering")).toString();
+    for (const auto &[value, name] : kNumberingNames)
+        if (numbering == QLatin1String(name))
+            c.numbering = value;
+    const QString prefix = settings.value(QStringLiteral("export/prefix")).toString().trimmed();
+    if (!prefix.isEmpty())
+        c.prefix = prefix;
+    c.includeOriginals = settings.value(QStringLiteral("export/originals"), c.includeOriginals).toBool();
+    c.includeGenerated = settings.value(QStringLiteral("export/generated"), c.includeGenerated).toBool();
+    c.followTiming = settings.value(QStringLiteral("export/followTiming"), c.followTiming).toBool();
+    c.transparentPaper = settings.value(QStringLiteral("export/transparentPaper"), c.transparentPaper).toBool();
+    const double scale = settings.value(QStringLiteral("export/previewScale"), c.previewScale).toDouble();
+    if (scale >= 0.05 && scale <= 1.0)
+        c.previewScale = scale;
+    c.writeXdts = settings.value(QStringLiteral("export/xdts"), c.writeXdts).toBool();
+    return c;
+}
 
 ExportDialog::ExportDialog(const ExportChoice &initial, int frameCount, bool hasGenerated, bool mp4Available,
                            const QString &mp4Why, int factor, const QString &columnName, QWidget *parent)

@@ -10,6 +10,7 @@
 #include <QString>
 
 class QCheckBox;
+class QSettings;
 class QComboBox;
 class QDoubleSpinBox;
 class QLabel;
@@ -34,6 +35,12 @@ struct ExportChoice {
     double previewScale = 1.0;
     bool writeXdts = true;             // also write the result's timing next to it
 };
+
+// The choices worth keeping between sessions (format, names, which frames,
+// paper, preview size, timesheet), under "export/" in the settings; the
+// destination and the range belong to a cut and are not kept.
+void saveExportChoice(QSettings &settings, const ExportChoice &choice);
+ExportChoice restoredExportChoice(const QSettings &settings);
 
 class ExportDialog : public QDialog {
     Q_OBJECT

@@ -296,6 +296,7 @@ MainWindow::MainWindow(const StudioOptions &options, QWidget *parent) : QMainWin
         restored = restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray());
         stateRestored = restoreState(settings.value(QStringLiteral("window/state")).toByteArray());
         m_onion = onionFromJson(settings.value(QStringLiteral("view/onion")).toJsonObject(), m_onion);
+        m_lastExport = restoredExportChoice(settings);
         if (settings.value(QStringLiteral("view/background")).toString() == QLatin1String("checkerboard"))
             m_background = Viewer::Background::Checkerboard;
         const QColor paper(settings.value(QStringLiteral("view/paper")).toString());
@@ -1585,8 +1586,18 @@ ExportChoice MainWindow::suggestedExport() const
 {
     ExportChoice choice = m_lastExport;
     if (m_session.isOpen()) {
-        if (choice.destination.isEmpty() || m_lastExportCut != m_session.folder())
-            choice.destination = QDir(m_session.dataFolder).filePath(QStringLiteral("export"));
+        if (choice.destination.isEmpty() || m_lastExportCut != m_session.folder()) {
+            // This cut's export folder, or a file of the kind's type there.
+            const QString stem = QDir(m_session.dataFolder).filePath(QStringLiteral("export"));
+            switch (choice.kind) {
+            case ExportChoice::Kind::PngSequence:
+            case ExportChoice::Kind::TiffSequence: choice.destination = stem; break;
+            case ExportChoice::Kind::Mp4: choice.destination = stem + QStringLiteral(".mp4"); break;
+            case ExportChoice::Kind::Apng: choice.destination = stem + QStringLiteral(".png"); break;
+            case ExportChoice::Kind::Gif: choice.destination = stem + QStringLiteral(".gif"); break;
+            case ExportChoice::Kind::XdtsOnly: choice.destination = stem + QStringLiteral(".xdts"); break;
+            }
+        }
         choice.fps = m_session.sheet().fps;
     }
     return choice;
@@ -1705,6 +1716,10 @@ bool MainWindow::startExport(const ExportChoice &choice)
         return fail(tr("An export is already running"));
     m_lastExport = choice;
     m_lastExportCut = m_session.folder();
+    if (m_options.useSettings) {
+        QSettings settings;
+        saveExportChoice(settings, choice);
+    }
     m_jobProgress->setVisible(true);
     m_jobProgress->setRange(0, 0);
     m_jobProgress->setFormat(tr("Exporting…"));

@@ -863,6 +863,42 @@ private Q_SLOTS:
         QCOMPARE(w.session().drawingCount(), 5);
     }
 
+    // The export's choices (not its folder) come back in the next session.
+    void remembersExportChoices()
+    {
+        StudioOptions o = testOptions();
+        o.useSettings = true;
+        QSettings().remove(QStringLiteral("export"));
+        {
+            MainWindow w(o);
+            QVERIFY(openAndWait(w, m_cut));
+            QSignalSpy exported(&w, &MainWindow::exportFinished);
+            ExportChoice choice;
+            choice.kind = ExportChoice::Kind::Gif;
+            choice.destination = m_dir.filePath(QStringLiteral("remembered.gif"));
+            choice.prefix = QStringLiteral("A");
+            choice.numbering = ExportNumbering::DrawingName;
+            choice.includeGenerated = false;
+            choice.previewScale = 0.5;
+            choice.writeXdts = false;
+            QVERIFY(w.startExport(choice));
+            QVERIFY(exported.wait(120000));
+            QVERIFY(exported.takeFirst().first().value<ExportOutcome>().ok);
+        }
+        MainWindow again(o);
+        QVERIFY(openAndWait(again, m_cut));
+        const ExportChoice back = again.suggestedExport();
+        QCOMPARE(back.kind, ExportChoice::Kind::Gif);
+        QCOMPARE(back.prefix, QStringLiteral("A"));
+        QCOMPARE(back.numbering, ExportNumbering::DrawingName);
+        QCOMPARE(back.includeGenerated, false);
+        QCOMPARE(back.previewScale, 0.5);
+        QCOMPARE(back.writeXdts, false);
+        // This cut's export folder, as a file of the kind's type.
+        QCOMPARE(back.destination, QDir(again.session().dataFolder).filePath(QStringLiteral("export.gif")));
+        QSettings().remove(QStringLiteral("export"));
+    }
+
     void remembersRecentCuts()
     {
         StudioOptions o = testOptions();
