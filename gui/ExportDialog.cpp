@@ -232,6 +232,19 @@ QString ExportDialog::xdtsPathFor(const ExportChoice &c)
     return info.dir().filePath(info.completeBaseName() + QStringLiteral(".xdts"));
 }
 
+QString ExportDialog::fileSuffixFor(ExportChoice::Kind kind)
+{
+    switch (kind) {
+    case ExportChoice::Kind::PngSequence:
+    case ExportChoice::Kind::TiffSequence: return {};
+    case ExportChoice::Kind::Mp4: return QStringLiteral("mp4");
+    case ExportChoice::Kind::Apng: return QStringLiteral("png");
+    case ExportChoice::Kind::Gif: return QStringLiteral("gif");
+    case ExportChoice::Kind::XdtsOnly: return QStringLiteral("xdts");
+    }
+    return {};
+}
+
 void ExportDialog::browse()
 {
     const ExportChoice c = choice();
@@ -264,11 +277,7 @@ void ExportDialog::adjustDestination()
     // Suggest the right kind of destination when the format changes.
     QString dest = m_destination->text();
     const QFileInfo info(dest);
-    const QString wanted = kind == ExportChoice::Kind::Mp4 ? QStringLiteral("mp4")
-                           : kind == ExportChoice::Kind::Apng ? QStringLiteral("png")
-                           : kind == ExportChoice::Kind::Gif ? QStringLiteral("gif")
-                           : kind == ExportChoice::Kind::XdtsOnly ? QStringLiteral("xdts")
-                                                                  : QString();
+    const QString wanted = fileSuffixFor(kind);
     if (!dest.isEmpty()) {
         QString fixed;
         if (wanted.isEmpty() && !info.suffix().isEmpty())

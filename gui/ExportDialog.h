@@ -57,6 +57,9 @@ public:
 
     // The XDTS written next to a destination.
     static QString xdtsPathFor(const ExportChoice &choice);
+    // The extension of a one-file kind's destination ("mp4", "png", "gif",
+    // "xdts"); empty for the sequences, whose destination is a folder.
+    static QString fileSuffixFor(ExportChoice::Kind kind);
 
 private:
     void browse();

@@ -1588,15 +1588,9 @@ ExportChoice MainWindow::suggestedExport() const
     if (m_session.isOpen()) {
         if (choice.destination.isEmpty() || m_lastExportCut != m_session.folder()) {
             // This cut's export folder, or a file of the kind's type there.
-            const QString stem = QDir(m_session.dataFolder).filePath(QStringLiteral("export"));
-            switch (choice.kind) {
-            case ExportChoice::Kind::PngSequence:
-            case ExportChoice::Kind::TiffSequence: choice.destination = stem; break;
-            case ExportChoice::Kind::Mp4: choice.destination = stem + QStringLiteral(".mp4"); break;
-            case ExportChoice::Kind::Apng: choice.destination = stem + QStringLiteral(".png"); break;
-            case ExportChoice::Kind::Gif: choice.destination = stem + QStringLiteral(".gif"); break;
-            case ExportChoice::Kind::XdtsOnly: choice.destination = stem + QStringLiteral(".xdts"); break;
-            }
+            const QString suffix = ExportDialog::fileSuffixFor(choice.kind);
+            choice.destination = QDir(m_session.dataFolder).filePath(suffix.isEmpty() ? QStringLiteral("export")
+                                                                                      : QStringLiteral("export.") + suffix);
         }
         choice.fps = m_session.sheet().fps;
     }
