@@ -1547,6 +1547,10 @@ Run &apos;inbetween COMMAND --help&apos; for the options of a command.</source>
         <source>%1, blended %2 % with the cross-fade</source>
         <translation>%1、クロスフェードと %2 % 混合</translation>
     </message>
+    <message>
+        <source>%1, along arcs through the drawings around each pair</source>
+        <translation>%1、前後の原画を通る軌道（アーク）に沿って</translation>
+    </message>
 </context>
 <context>
     <name>PresetText</name>

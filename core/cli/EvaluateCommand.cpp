@@ -54,9 +54,10 @@ class NamedInterpolator : public Interpolator {
 public:
     NamedInterpolator(std::unique_ptr<Interpolator> inner, std::string name) : m_inner(std::move(inner)), m_name(std::move(name)) {}
     cv::Mat interpolate(const cv::Mat &first, const cv::Mat &second) override { return m_inner->interpolate(first, second); }
-    std::vector<cv::Mat> inbetweens(const cv::Mat &first, const cv::Mat &second, int factor) override
+    std::vector<cv::Mat> inbetweens(const cv::Mat &first, const cv::Mat &second, int factor,
+                                    const DrawingsAround &around = {}) override
     {
-        return m_inner->inbetweens(first, second, factor);
+        return m_inner->inbetweens(first, second, factor, around);
     }
     std::string name() const override { return m_name; }
 
@@ -518,6 +519,7 @@ int runEvaluate(const QStringList &arguments)
             motion[QStringLiteral("flow")] = QLatin1String(motionFlowName(motionUsed->motion().flow));
             motion[QStringLiteral("blur")] = motionUsed->motion().blur;
             motion[QStringLiteral("warpShare")] = motionUsed->motion().warpShare;
+            motion[QStringLiteral("arcs")] = motionUsed->motion().arcs;
             motion[QStringLiteral("description")] = QString::fromStdString(describeMotion(motionUsed->motion(), motionUsed->mode()));
             root[QStringLiteral("motion")] = motion;
         }

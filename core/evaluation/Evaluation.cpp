@@ -120,7 +120,8 @@ Result<std::vector<MethodEvaluation>> evaluateMethods(const std::vector<cv::Mat>
                 return Status::cancelled(toStd(EvaluationText::tr("Evaluation cancelled")));
             const auto started = std::chrono::steady_clock::now();
             const std::vector<cv::Mat> predicted =
-                inbetweensForPair(*method, frames[size_t(pair.first)], frames[size_t(pair.second)], split.factor);
+                inbetweensForPair(*method, frames[size_t(pair.first)], frames[size_t(pair.second)], split.factor,
+                                  drawingsAround(frames, pair.first, pair.second));
             eval.predictionSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
             if (predicted.size() != targets.size())
                 return Status::failure(toStd(EvaluationText::tr("%1 made %2 inbetweens between frames %3 and %4; %5 were expected")

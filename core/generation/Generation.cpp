@@ -52,11 +52,12 @@ bool isHold(const cv::Mat &a, const cv::Mat &b)
     return maxDiff < 2.0 / 255.0;
 }
 
-std::vector<cv::Mat> inbetweensForPair(Interpolator &interpolator, const cv::Mat &a, const cv::Mat &b, int factor)
+std::vector<cv::Mat> inbetweensForPair(Interpolator &interpolator, const cv::Mat &a, const cv::Mat &b, int factor,
+                                       const DrawingsAround &around)
 {
     if (isHold(a, b))
         return std::vector<cv::Mat>(size_t(factor - 1), a.clone());
-    return interpolator.inbetweens(a, b, factor);
+    return interpolator.inbetweens(a, b, factor, around);
 }
 
 Result<std::vector<cv::Mat>> inbetweensOfDrawings(const Cut &cut, Interpolator &interpolator, int from, int to, int factor)
@@ -67,7 +68,8 @@ Result<std::vector<cv::Mat>> inbetweensOfDrawings(const Cut &cut, Interpolator &
     const QString a = displayPath(cut.files[size_t(from)].filename());
     const QString b = displayPath(cut.files[size_t(to)].filename());
     try {
-        return inbetweensForPair(interpolator, cut.drawings[size_t(from)], cut.drawings[size_t(to)], factor);
+        const DrawingsAround around = to == from + 1 ? drawingsAround(cut.drawings, from, to) : DrawingsAround{};
+        return inbetweensForPair(interpolator, cut.drawings[size_t(from)], cut.drawings[size_t(to)], factor, around);
     } catch (const std::bad_alloc &) {
         return Status::failure(toStd(GenerationText::tr("Out of memory while generating between %1 and %2; use smaller tiles").arg(a, b)));
     } catch (const std::exception &e) {

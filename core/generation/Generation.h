@@ -36,11 +36,15 @@ std::string frameFileName(int index, const std::string &extension = ".png");
 bool isHold(const cv::Mat &a, const cv::Mat &b);
 
 // The inbetweens of one pair, in order (1 for factor 2, 3 for factor 4).
-std::vector<cv::Mat> inbetweensForPair(Interpolator &interpolator, const cv::Mat &a, const cv::Mat &b, int factor);
+// `around`: the drawings before a and after b (Interpolator::inbetweens).
+std::vector<cv::Mat> inbetweensForPair(Interpolator &interpolator, const cv::Mat &a, const cv::Mat &b, int factor,
+                                       const DrawingsAround &around = {});
 
 // The same for drawings `from` and `to` of a cut (0-based), with failures
 // as messages naming both files: out of memory, an error in the network,
-// an index outside the cut.
+// an index outside the cut. A pair of consecutive drawings (to = from + 1)
+// comes with the drawings around it in the cut's order; any other pair a
+// sheet asks for (a cycle's return, a skipped drawing) with none.
 Result<std::vector<cv::Mat>> inbetweensOfDrawings(const Cut &cut, Interpolator &interpolator, int from, int to, int factor);
 
 struct GenerationProgress {

@@ -2,7 +2,7 @@
 
 namespace ib {
 
-std::vector<cv::Mat> Interpolator::inbetweens(const cv::Mat &first, const cv::Mat &second, int factor)
+std::vector<cv::Mat> Interpolator::inbetweens(const cv::Mat &first, const cv::Mat &second, int factor, const DrawingsAround &)
 {
     const cv::Mat half = interpolate(first, second);
     if (factor == 2)

@@ -2,6 +2,8 @@
 // Something that makes the drawings between two drawings. The network is
 // one; the motion alone and the evaluation baselines are others.
 
+#include "generation/MotionAlignment.h"
+
 #include <opencv2/core.hpp>
 
 #include <string>
@@ -21,7 +23,13 @@ public:
     // pair, the 1/4 and 3/4 frames from a drawing and that generated 1/2
     // frame. An interpolator that can place a drawing anywhere between the
     // two (the motion alone) makes each from the pair itself instead.
-    virtual std::vector<cv::Mat> inbetweens(const cv::Mat &first, const cv::Mat &second, int factor);
+    // `around`: the drawings before and after the pair where the cut has
+    // them (drawingsAround()); only the motion alone moves along arcs
+    // through them (MotionSettings::arcs), the others leave them unread.
+    // Every override repeats the default, so a call reads the same whatever
+    // the static type.
+    virtual std::vector<cv::Mat> inbetweens(const cv::Mat &first, const cv::Mat &second, int factor,
+                                            const DrawingsAround &around = {});
 
     virtual std::string name() const = 0;
 };

@@ -1,5 +1,6 @@
 #include "generation/MotionAlignment.h"
 #include "evaluation/Metrics.h"
+#include "generation/Generation.h"
 #include "util/SideBySide.h"
 
 #include <QCoreApplication>
@@ -57,6 +58,8 @@ QString motionText(const MotionSettings &motion, DrawingMode mode)
                                                               : MotionText::tr("none (drawings held)");
     if (motion.flow != MotionFlow::Hold && mode == DrawingMode::Cel && motion.warpShare < 1.0)
         text = MotionText::tr("%1, blended %2 % with the cross-fade").arg(text).arg(std::lround((1.0 - motion.warpShare) * 100));
+    if (motion.flow != MotionFlow::Hold && motion.arcs)
+        text = MotionText::tr("%1, along arcs through the drawings around each pair").arg(text);
     return text;
 }
 } // namespace
@@ -149,14 +152,30 @@ void MotionAligner::bothFlows(const cv::Mat &first, const cv::Mat &second, cv::M
 AlignedPair MotionAligner::celsToward(const cv::Mat &first, const cv::Mat &second, const cv::Mat &forward, const cv::Mat &backward,
                                       double fraction) const
 {
+    return celsAlong(first, second, fraction, [&](size_t i, cv::Mat *reached) {
+        return i == 0 ? moveByFlow(first, forward, fraction, reached) : moveByFlow(second, backward, 1.0 - fraction, reached);
+    });
+}
+
+AlignedPair MotionAligner::celsMoved(const cv::Mat &first, const cv::Mat &second, const cv::Mat &firstMove, const cv::Mat &secondMove,
+                                     double fraction) const
+{
+    return celsAlong(first, second, fraction, [&](size_t i, cv::Mat *reached) {
+        return moveByFlow(i == 0 ? first : second, i == 0 ? firstMove : secondMove, 1.0, reached);
+    });
+}
+
+AlignedPair MotionAligner::celsAlong(const cv::Mat &first, const cv::Mat &second, double fraction,
+                                     const std::function<cv::Mat(size_t, cv::Mat *)> &move) const
+{
     // Each cel moved forward along its own flow, the two side by side, with
     // the destinations each one reached.
     cv::Mat movedFirst, movedSecond, reachedFirst, reachedSecond;
     runSideBySide(2, sideBySideThreads(), [&](size_t i) {
         if (i == 0)
-            movedFirst = moveByFlow(first, forward, fraction, &reachedFirst);
+            movedFirst = move(0, &reachedFirst);
         else
-            movedSecond = moveByFlow(second, backward, 1.0 - fraction, &reachedSecond);
+            movedSecond = move(1, &reachedSecond);
     });
 
     // Where a cel's own pixels did not reach (a limb uncovers what was
@@ -188,10 +207,73 @@ AlignedPair MotionAligner::celsToward(const cv::Mat &first, const cv::Mat &secon
     return pair;
 }
 
+namespace {
+constexpr size_t kMaxCalibrationTriplets = 6;
+constexpr double kSwitchMargin = 0.95; // another candidate must be 5 % better than the default
+
+// `count` of `items`, spread evenly over them.
+std::vector<size_t> spreadOver(const std::vector<size_t> &items, size_t count)
+{
+    const size_t n = std::min(count, items.size());
+    std::vector<size_t> picked;
+    for (size_t k = 0; k < n; ++k)
+        picked.push_back(items[k * items.size() / n]);
+    return picked;
+}
+
+// Calibration's last step: whether `motion` moved straight beats it along
+// arcs through the drawings around by more than 5 %, on the cut's triplets
+// that have a drawing on each side (compared at `scale`, as the rest of
+// calibration). Without such triplets, arcs stay.
+bool straightIsBetter(const std::vector<cv::Mat> &drawings, DrawingMode mode, const MotionSettings &motion, double scale)
+{
+    std::vector<size_t> starts;
+    for (size_t i = 2; i + 4 < drawings.size(); ++i)
+        if (cv::norm(drawings[i], drawings[i + 2], cv::NORM_INF) > 0 && drawingsAround(drawings, int(i), int(i + 2)).complete())
+            starts.push_back(i);
+    if (starts.empty())
+        return false;
+    const std::vector<size_t> checked = spreadOver(starts, kMaxCalibrationTriplets);
+    std::map<size_t, cv::Mat> compared;
+    for (size_t i : checked)
+        for (size_t j : {i - 2, i, i + 1, i + 2, i + 4})
+            if (!compared.count(j)) {
+                if (scale < 1.0)
+                    cv::resize(drawings[j], compared[j], cv::Size(), scale, scale, cv::INTER_AREA);
+                else
+                    compared[j] = drawings[j];
+            }
+
+    // (triplet, straight or arcs) side by side, summed in a fixed order.
+    MotionSettings alongArcs = motion;
+    alongArcs.arcs = true;
+    std::vector<double> scores(2 * checked.size());
+    runSideBySide(scores.size(), sideBySideThreads(), [&](size_t task) {
+        const size_t i = checked[task / 2];
+        const bool arcs = task % 2 == 1;
+        MotionAligner aligner(mode, arcs ? alongArcs : motion);
+        const DrawingsAround around{compared.at(i - 2), compared.at(i + 4)};
+        const cv::Mat predicted = aligner.inbetweensAt(compared.at(i), compared.at(i + 2), {0.5}, arcs ? around : DrawingsAround{}).front();
+        const cv::Mat &target = compared.at(i + 1);
+        if (mode == DrawingMode::Scan) {
+            scores[task] = chamferTerms(predicted, target, kLineThreshold).chamfer();
+            return;
+        }
+        cv::Mat diff;
+        cv::subtract(predicted, target, diff, cv::noArray(), CV_64F);
+        scores[task] = diff.dot(diff);
+    });
+    double straight = 0, arcs = 0;
+    for (size_t k = 0; k < checked.size(); ++k) {
+        straight += scores[2 * k];
+        arcs += scores[2 * k + 1];
+    }
+    return straight < kSwitchMargin * arcs;
+}
+} // namespace
+
 MotionSettings calibrateMotion(const std::vector<cv::Mat> &drawings, DrawingMode mode)
 {
-    constexpr size_t kMaxTriplets = 6;
-    constexpr double kSwitchMargin = 0.95;
     std::vector<MotionSettings> flows;
     if (mode == DrawingMode::Scan)
         flows = {{MotionFlow::Blur, 0.01}, {MotionFlow::Blur, 0.02}, {MotionFlow::DistanceField, 0}, {MotionFlow::Hold, 0}};
@@ -205,12 +287,12 @@ MotionSettings calibrateMotion(const std::vector<cv::Mat> &drawings, DrawingMode
     for (size_t i = 0; i + 2 < drawings.size(); ++i)
         if (cv::norm(drawings[i], drawings[i + 2], cv::NORM_INF) > 0)
             starts.push_back(i);
-    if (starts.empty())
-        return flows.front();
-    const size_t n = std::min(kMaxTriplets, starts.size());
-    std::vector<size_t> checked;
-    for (size_t k = 0; k < n; ++k)
-        checked.push_back(starts[k * starts.size() / n]);
+    if (starts.empty()) {
+        MotionSettings fallback = flows.front();
+        fallback.arcs = true; // as every moving pick, unless the cut shows otherwise
+        return fallback;
+    }
+    const std::vector<size_t> checked = spreadOver(starts, kMaxCalibrationTriplets);
 
     // The checked triplets' drawings, as compared. Every candidate is
     // described relative to the drawing's size (blur and distance-field
@@ -289,7 +371,9 @@ MotionSettings calibrateMotion(const std::vector<cv::Mat> &drawings, DrawingMode
             }
         }
     }
-    return bestScore < kSwitchMargin * defaultScore ? best : flows.front();
+    MotionSettings chosen = bestScore < kSwitchMargin * defaultScore ? best : flows.front();
+    chosen.arcs = chosen.flow != MotionFlow::Hold && !straightIsBetter(drawings, mode, chosen, scale);
+    return chosen;
 }
 cv::Mat MotionAligner::firstTowardMiddle(const cv::Mat &first, const cv::Mat &second)
 {
@@ -298,8 +382,96 @@ cv::Mat MotionAligner::firstTowardMiddle(const cv::Mat &first, const cv::Mat &se
     return moveLinesByFlow(first, flow(first, second), 0.5);
 }
 
-std::vector<cv::Mat> MotionAligner::inbetweensAt(const cv::Mat &first, const cv::Mat &second, const std::vector<double> &fractions)
+DrawingsAround drawingsAround(const std::vector<cv::Mat> &sequence, int first, int second)
 {
+    DrawingsAround around;
+    const int step = second - first, before = first - step, after = second + step;
+    if (step <= 0 || first < 0 || size_t(second) >= sequence.size())
+        return around;
+    if (before >= 0 && !isHold(sequence[size_t(before)], sequence[size_t(first)]))
+        around.before = sequence[size_t(before)];
+    if (size_t(after) < sequence.size() && !isHold(sequence[size_t(after)], sequence[size_t(second)]))
+        around.after = sequence[size_t(after)];
+    return around;
+}
+
+cv::Mat arcDisplacement(const cv::Mat &toOther, const cv::Mat &toBefore, const cv::Mat &afterFromOther, double t)
+{
+    CV_Assert(toOther.type() == CV_32FC2 && toBefore.type() == CV_32FC2 && afterFromOther.type() == CV_32FC2);
+    CV_Assert(toBefore.size() == toOther.size() && afterFromOther.size() == toOther.size());
+    const int W = toOther.cols, H = toOther.rows;
+    // w is the neighbour's flow where the pixel lands on the other drawing.
+    cv::Mat landing(toOther.size(), CV_32FC2), after;
+    for (int y = 0; y < H; ++y) {
+        const cv::Vec2f *f = toOther.ptr<cv::Vec2f>(y);
+        cv::Vec2f *m = landing.ptr<cv::Vec2f>(y);
+        for (int x = 0; x < W; ++x)
+            m[x] = cv::Vec2f(float(x) + f[x][0], float(y) + f[x][1]);
+    }
+    cv::remap(afterFromOther, after, landing, cv::noArray(), cv::INTER_LINEAR, cv::BORDER_REPLICATE);
+
+    const float towardBefore = float(0.5 * (t - 2 * t * t + t * t * t)), towardAfter = float(0.5 * (t * t * t - t * t));
+    const float limit = float(0.5 * std::min(t, 1.0 - t)), straight = float(t);
+    cv::Mat out(toOther.size(), CV_32FC2);
+    for (int y = 0; y < H; ++y) {
+        const cv::Vec2f *f = toOther.ptr<cv::Vec2f>(y), *b = toBefore.ptr<cv::Vec2f>(y), *w = after.ptr<cv::Vec2f>(y);
+        cv::Vec2f *d = out.ptr<cv::Vec2f>(y);
+        for (int x = 0; x < W; ++x) {
+            const cv::Vec2f u = -b[x];
+            cv::Vec2f c = towardBefore * (u - f[x]) + towardAfter * (w[x] - f[x]);
+            const float n = float(cv::norm(c)), most = limit * float(cv::norm(f[x]));
+            if (n > most)
+                c *= most / n;
+            d[x] = straight * f[x] + c;
+        }
+    }
+    return out;
+}
+
+MotionAligner::ArcFlows MotionAligner::arcFlows(const cv::Mat &first, const cv::Mat &second, const DrawingsAround &around,
+                                                bool needBackward)
+{
+    ArcFlows flows;
+    forwardAndBackward([&](cv::DISOpticalFlow &dis) { flows.forward = flowWith(dis, first, second); },
+                       [&](cv::DISOpticalFlow &dis) { flows.firstToBefore = flowWith(dis, first, around.before); });
+    if (!needBackward) {
+        flows.secondToAfter = flowWith(*m_dis, second, around.after);
+        return flows;
+    }
+    forwardAndBackward([&](cv::DISOpticalFlow &dis) { flows.secondToAfter = flowWith(dis, second, around.after); },
+                       [&](cv::DISOpticalFlow &dis) { flows.backward = flowWith(dis, second, first); });
+    return flows;
+}
+
+std::vector<cv::Mat> MotionAligner::inbetweensAlongArcs(const cv::Mat &first, const cv::Mat &second,
+                                                        const std::vector<double> &fractions, const DrawingsAround &around)
+{
+    // Going back from the second drawing, time runs the other way: its
+    // drawing "before" is the one after the pair, and the first's "after"
+    // the one before.
+    const bool lineArt = m_mode == DrawingMode::Scan;
+    const bool needBackward = !lineArt || std::any_of(fractions.begin(), fractions.end(), [](double t) { return t > 0.5; });
+    const ArcFlows flows = arcFlows(first, second, around, needBackward);
+    auto firstMove = [&](double t) { return arcDisplacement(flows.forward, flows.firstToBefore, flows.secondToAfter, t); };
+    auto secondMove = [&](double t) { return arcDisplacement(flows.backward, flows.secondToAfter, flows.firstToBefore, 1.0 - t); };
+    std::vector<cv::Mat> out(fractions.size());
+    for (size_t k = 0; k < fractions.size(); ++k) {
+        const double t = fractions[k];
+        if (lineArt) {
+            out[k] = t <= 0.5 ? moveLinesByFlow(first, firstMove(t), 1.0) : moveLinesByFlow(second, secondMove(t), 1.0);
+            continue;
+        }
+        const AlignedPair pair = celsMoved(first, second, firstMove(t), secondMove(t), t);
+        cv::addWeighted(pair.first, 1.0 - t, pair.second, t, 0.0, out[k]);
+    }
+    return out;
+}
+
+std::vector<cv::Mat> MotionAligner::inbetweensAt(const cv::Mat &first, const cv::Mat &second, const std::vector<double> &fractions,
+                                                 const DrawingsAround &around)
+{
+    if (m_motion.arcs && m_motion.flow != MotionFlow::Hold && around.complete())
+        return inbetweensAlongArcs(first, second, fractions, around);
     std::vector<cv::Mat> out(fractions.size());
     if (m_mode == DrawingMode::Scan) {
         // The first drawing's frames and the second's, each from its own

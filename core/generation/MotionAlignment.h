@@ -54,7 +54,43 @@ struct MotionSettings {
     // share measured better than either end on ../shared/data
     // (docs/quality.md). Line art is always moved whole (moveLinesByFlow).
     double warpShare = 1.0;
+    // Each pixel moves along the curve through the drawings before and
+    // after the pair (uniform Catmull-Rom: the paths' arcs and their ease in
+    // and out) instead of the straight line between the two, where the cut
+    // has both neighbours (DrawingsAround). Calibration sets it unless the
+    // cut's own drawings say otherwise; false here, so a value built by
+    // hand, or read from a model made before arcs, moves straight.
+    // Measured in docs/quality.md, "Arcs through the drawings around".
+    bool arcs = false;
 };
+
+// The drawings before the first and after the second drawing of a pair, in
+// the cut's order; empty where the cut has none (its ends) or holds them.
+struct DrawingsAround {
+    cv::Mat before;
+    cv::Mat after;
+    bool complete() const { return !before.empty() && !after.empty(); }
+};
+
+// The neighbours of the pair (first, second) of `sequence` (0-based), at
+// the pair's own spacing: `first − step` and `second + step`, step =
+// second − first. A neighbour identical to the drawing beside it (a hold)
+// is left out: its flow says nothing about how the pair moves.
+DrawingsAround drawingsAround(const std::vector<cv::Mat> &sequence, int first, int second);
+
+// Where a pixel of drawing a (time 0) lies at time t of its way to drawing
+// b (time 1) on the uniform Catmull-Rom curve through a's neighbours:
+// tF + c(t), with F = flow(a → b) and c(t) the curve's departure from the
+// straight line,
+//   c(t) = ½[(t − 2t² + t³)(u − F) + (t³ − t²)(w − F)],
+// u = p_a − p_before = −flow(a → before), w = p_after − p_b =
+// flow(b → after) taken where the pixel lands on b. c is limited to
+// ½·min(t, 1 − t)·|F| (a quarter of the move at ½): a flow that fails on a
+// neighbour, which drawings that change shape make likely, cannot throw a
+// line further than that. With constant speed (u = w = F) c is 0.
+// All fields CV_32FC2 of one size; returns the displacement for
+// moveByFlow(image, d, 1.0).
+cv::Mat arcDisplacement(const cv::Mat &toOther, const cv::Mat &toBefore, const cv::Mat &afterFromOther, double t);
 
 // The motion in words, for the person who trained or generated: "flow on
 // drawings blurred by 1 % of their size", "none (drawings held)"...
@@ -92,7 +128,11 @@ public:
     // moved back, each blended with itself by the warp share. At ½ this is
     // firstTowardMiddle (line art) and the mean of alignTowardMiddle (cels),
     // pixel for pixel.
-    std::vector<cv::Mat> inbetweensAt(const cv::Mat &first, const cv::Mat &second, const std::vector<double> &fractions);
+    // With MotionSettings::arcs and both neighbours in `around`, each
+    // drawing moves along arcDisplacement() instead (two flows more per
+    // pair); else `around` is not looked at.
+    std::vector<cv::Mat> inbetweensAt(const cv::Mat &first, const cv::Mat &second, const std::vector<double> &fractions,
+                                      const DrawingsAround &around = {});
 
     DrawingMode mode() const { return m_mode; }
 
@@ -107,6 +147,21 @@ private:
     // second is the inbetween.
     AlignedPair celsToward(const cv::Mat &first, const cv::Mat &second, const cv::Mat &forward, const cv::Mat &backward,
                            double fraction) const;
+    // The same with each cel's own displacement to the inbetween
+    // (arcDisplacement) instead of a fraction of its flow.
+    AlignedPair celsMoved(const cv::Mat &first, const cv::Mat &second, const cv::Mat &firstMove, const cv::Mat &secondMove,
+                          double fraction) const;
+    // Both: `move(0 or 1, reached)` moves the first or the second cel.
+    AlignedPair celsAlong(const cv::Mat &first, const cv::Mat &second, double fraction,
+                          const std::function<cv::Mat(size_t, cv::Mat *)> &move) const;
+    // Arcs: the four flows of a pair and its neighbours, two at a time.
+    struct ArcFlows {
+        cv::Mat forward, backward; // first → second, second → first
+        cv::Mat firstToBefore, secondToAfter;
+    };
+    ArcFlows arcFlows(const cv::Mat &first, const cv::Mat &second, const DrawingsAround &around, bool needBackward);
+    std::vector<cv::Mat> inbetweensAlongArcs(const cv::Mat &first, const cv::Mat &second, const std::vector<double> &fractions,
+                                             const DrawingsAround &around);
     void bothFlows(const cv::Mat &first, const cv::Mat &second, cv::Mat *forward, cv::Mat *backward);
 
     cv::Mat flowWith(cv::DISOpticalFlow &dis, const cv::Mat &from, const cv::Mat &to) const;
@@ -131,6 +186,10 @@ private:
 // triplets do not tell them apart keeps the default. Candidates: line art
 // blur 1 %, blur 2 %, distance field, hold; cels blur 0.5 %, 1 %, each with
 // a warp share of 1, ¾, ½ or ¼, and hold.
+// A moving pick then moves along arcs through the drawings around each
+// pair, unless moving straight is more than 5 % better on the cut's
+// triplets that have a drawing on each side (f_i−2 and f_i+4 around f_i,
+// f_i+2); a cut without such triplets keeps the arcs.
 // With fewer than three distinct drawings the default is returned.
 // Drawings whose shorter side is above kCalibrationShorterSide are compared
 // on copies scaled down to it (area averaging).

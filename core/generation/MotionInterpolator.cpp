@@ -18,9 +18,10 @@ cv::Mat MotionInterpolator::interpolate(const cv::Mat &first, const cv::Mat &sec
     return m_aligner.inbetweensAt(first, second, {0.5}).front();
 }
 
-std::vector<cv::Mat> MotionInterpolator::inbetweens(const cv::Mat &first, const cv::Mat &second, int factor)
+std::vector<cv::Mat> MotionInterpolator::inbetweens(const cv::Mat &first, const cv::Mat &second, int factor,
+                                                    const DrawingsAround &around)
 {
-    return m_aligner.inbetweensAt(first, second, inbetweenFractions(factor));
+    return m_aligner.inbetweensAt(first, second, inbetweenFractions(factor), around);
 }
 
 } // namespace ib

@@ -81,7 +81,8 @@ cv::Mat NetworkInterpolator::interpolate(const cv::Mat &first, const cv::Mat &se
     return out;
 }
 
-std::vector<cv::Mat> NetworkInterpolator::inbetweens(const cv::Mat &first, const cv::Mat &second, int factor)
+std::vector<cv::Mat> NetworkInterpolator::inbetweens(const cv::Mat &first, const cv::Mat &second, int factor,
+                                                     const DrawingsAround &around)
 {
     // The motion alone is the base the preset corrects: the first moved
     // drawing for line art, the mean of both for cels. A model whose base
@@ -89,7 +90,7 @@ std::vector<cv::Mat> NetworkInterpolator::inbetweens(const cv::Mat &first, const
     // the order of SPEC.md §5.
     const bool baseIsMotion = m_net->config().residualFromFirst == (m_aligner && m_aligner->mode() == DrawingMode::Scan);
     if (m_aligner && !m_options.applyNetwork && baseIsMotion)
-        return m_aligner->inbetweensAt(first, second, inbetweenFractions(factor));
+        return m_aligner->inbetweensAt(first, second, inbetweenFractions(factor), around);
     return Interpolator::inbetweens(first, second, factor);
 }
 

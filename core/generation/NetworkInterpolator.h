@@ -40,10 +40,13 @@ public:
     ~NetworkInterpolator() override;
 
     cv::Mat interpolate(const cv::Mat &first, const cv::Mat &second) override;
-    // SPEC.md §5's order while the network runs. With aligned inputs and the
+    // SPEC.md §5's order while the network runs (on drawings moved straight,
+    // as it was trained; `around` is not read). With aligned inputs and the
     // correction not used, the motion alone: each inbetween from the pair
-    // itself, exactly as MotionInterpolator makes it.
-    std::vector<cv::Mat> inbetweens(const cv::Mat &first, const cv::Mat &second, int factor) override;
+    // itself, along arcs where the model's motion has them, exactly as
+    // MotionInterpolator makes it.
+    std::vector<cv::Mat> inbetweens(const cv::Mat &first, const cv::Mat &second, int factor,
+                                    const DrawingsAround &around = {}) override;
     std::string name() const override { return "model"; }
 
     // The network's base for already aligned drawings: the first one for a

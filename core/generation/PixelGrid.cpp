@@ -75,9 +75,10 @@ cv::Mat PixelGridInterpolator::interpolate(const cv::Mat &first, const cv::Mat &
     return averageOverBlocks(m_inner->interpolate(first, second), m_block);
 }
 
-std::vector<cv::Mat> PixelGridInterpolator::inbetweens(const cv::Mat &first, const cv::Mat &second, int factor)
+std::vector<cv::Mat> PixelGridInterpolator::inbetweens(const cv::Mat &first, const cv::Mat &second, int factor,
+                                                       const DrawingsAround &around)
 {
-    std::vector<cv::Mat> frames = m_inner->inbetweens(first, second, factor);
+    std::vector<cv::Mat> frames = m_inner->inbetweens(first, second, factor, around);
     for (cv::Mat &frame : frames)
         frame = averageOverBlocks(frame, m_block);
     return frames;

@@ -37,7 +37,8 @@ public:
     PixelGridInterpolator(std::unique_ptr<Interpolator> inner, int block);
 
     cv::Mat interpolate(const cv::Mat &first, const cv::Mat &second) override;
-    std::vector<cv::Mat> inbetweens(const cv::Mat &first, const cv::Mat &second, int factor) override;
+    std::vector<cv::Mat> inbetweens(const cv::Mat &first, const cv::Mat &second, int factor,
+                                    const DrawingsAround &around = {}) override;
     std::string name() const override { return m_inner->name(); }
 
     int block() const { return m_block; }

@@ -126,6 +126,7 @@ QJsonObject TrainingSettings::toJson() const
     o[QStringLiteral("motionFlow")] = QString::fromLatin1(motionFlowName(motion.flow));
     o[QStringLiteral("motionBlur")] = motion.blur;
     o[QStringLiteral("motionWarpShare")] = motion.warpShare;
+    o[QStringLiteral("motionArcs")] = motion.arcs;
     return o;
 }
 
@@ -191,6 +192,13 @@ std::optional<TrainingSettings> TrainingSettings::fromJson(const QJsonObject &o,
     // Written since the cel blend with the cross-fade; older files moved cels whole.
     if (o.contains(QStringLiteral("motionWarpShare")) && !number("motionWarpShare", 0, 1, &s.motion.warpShare))
         return fail("motionWarpShare");
+    // Written since arcs through the drawings around; older files moved straight.
+    if (o.contains(QStringLiteral("motionArcs"))) {
+        const QJsonValue arcs = o.value(QStringLiteral("motionArcs"));
+        if (!arcs.isBool())
+            return fail("motionArcs");
+        s.motion.arcs = arcs.toBool();
+    }
     return s;
 }
 

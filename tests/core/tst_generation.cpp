@@ -1,5 +1,6 @@
 // Generation order (SPEC.md §5), file counts, frames.json, holds, tiling.
 #include "TestSupport.h"
+#include "evaluation/Evaluation.h"
 #include "generation/Generation.h"
 #include "generation/MotionAlignment.h"
 #include "generation/MotionInterpolator.h"
@@ -17,6 +18,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include <array>
 #include <atomic>
 #include <stdexcept>
 #include <thread>
@@ -40,6 +42,21 @@ public:
         return out;
     }
     std::string name() const override { return "recording"; }
+};
+// Records, for each pair it is asked for, the identities (pixel (0,0), as
+// `tagged` makes them) of the pair and of the drawings around it (−1: none).
+class AroundRecorder : public Interpolator {
+public:
+    std::vector<std::array<float, 4>> calls; // first, second, before, after
+    cv::Mat interpolate(const cv::Mat &a, const cv::Mat &) override { return a.clone(); }
+    std::vector<cv::Mat> inbetweens(const cv::Mat &first, const cv::Mat &second, int factor,
+                                    const DrawingsAround &around = {}) override
+    {
+        auto id = [](const cv::Mat &m) { return m.empty() ? -1.f : m.at<cv::Vec3f>(0, 0)[0]; };
+        calls.push_back({id(first), id(second), id(around.before), id(around.after)});
+        return std::vector<cv::Mat>(size_t(factor - 1), first.clone());
+    }
+    std::string name() const override { return "around"; }
 };
 // A black ring outline on white, centred at (cx, height / 2), for the
 // calibration tests; `scale` multiplies the 128 × 96 drawing and the ring.
@@ -626,6 +643,116 @@ private Q_SLOTS:
         QCOMPARE(d.blur, 0.01);
     }
 
+    // arcDisplacement against values worked out by hand, each pixel of a
+    // drawing at 0 moving to 8 px right at 1, from −12 (before) and on to
+    // 12 (after): a move that slows down. The uniform Catmull-Rom curve
+    // through −12, 0, 8, 12 is p(t) = ½[20t − 4t² + 0t³]: 4.5 at ½ (the
+    // straight line: 4) and 2.375 at ¼. At constant speed (before −8,
+    // after 16) it is the straight line. A neighbour 40 px before and none
+    // after would throw the 1/2 frame 2.5 px; the limit, a quarter of the
+    // pair's own move, keeps it to 1 px of the line (2 + 1 for a 4 px move).
+    void arcsFollowTheCurveThroughTheDrawingsAround()
+    {
+        const cv::Size size(24, 8);
+        auto field = [&](float dx) { return cv::Mat(size, CV_32FC2, cv::Scalar(dx, 0)); };
+        auto at = [](const cv::Mat &d, int x) { return d.at<cv::Vec2f>(4, x); };
+        auto near = [](cv::Vec2f v, float x) { return std::abs(v[0] - x) < 1e-5f && std::abs(v[1]) < 1e-5f; };
+        // toBefore is the flow to the drawing before (−(p_a − p_before)),
+        // afterFromOther the second drawing's flow to the one after.
+        QVERIFY(near(at(arcDisplacement(field(8), field(-12), field(4), 0.5), 3), 4.5f));
+        QVERIFY(near(at(arcDisplacement(field(8), field(-12), field(4), 0.25), 3), 2.375f));
+        QVERIFY(near(at(arcDisplacement(field(8), field(-8), field(8), 0.5), 3), 4.0f));
+        QVERIFY(near(at(arcDisplacement(field(8), field(-8), field(8), 0.25), 3), 2.0f));
+        QVERIFY(near(at(arcDisplacement(field(4), field(-40), field(0), 0.5), 3), 3.0f));
+        // The flow after is read where the pixel lands on the second
+        // drawing: x + 8. Pixels 0–3 land on 8–11, where the drawing after
+        // is 4 px on (the case above); pixels from 12 on land beyond 20,
+        // where it is held (0): (12 − 0)/16 = 0.75 past the line.
+        cv::Mat after = field(4);
+        after.colRange(16, size.width).setTo(cv::Scalar(0, 0));
+        const cv::Mat d = arcDisplacement(field(8), field(-12), after, 0.5);
+        QVERIFY(near(at(d, 2), 4.5f));
+        QVERIFY(near(at(d, 14), 4.75f));
+    }
+
+    // Calibration keeps arcs for a disc that slows down along a parabola
+    // (x = 40 + 24k − 2k²: the curve through a triplet's neighbours passes
+    // the real middle drawing, the straight line misses it by 2 px) and
+    // there generates the middle nearer the real one; it moves straight
+    // where the disc starts with a jump and then moves evenly, so the
+    // drawings around mislead the curve. (A thin ring moved as far is
+    // beyond DIS's reach to the drawings around, and a wrong flow there
+    // gives no verdict either way.)
+    void calibrationKeepsArcsUnlessStraightIsBetter()
+    {
+        auto discsAt = [](std::vector<double> xs) {
+            std::vector<cv::Mat> cut;
+            for (double x : xs) {
+                cv::Mat m(96, 192, CV_32FC3, cv::Scalar::all(1.0));
+                cv::circle(m, cv::Point(int(x), 48), 20, cv::Scalar(0.9, 0.3, 0.2), cv::FILLED, cv::LINE_AA);
+                cv::circle(m, cv::Point(int(x), 48), 20, cv::Scalar::all(0.0), 2, cv::LINE_AA);
+                cut.push_back(m);
+            }
+            return cut;
+        };
+        const std::vector<cv::Mat> easing = discsAt({40, 62, 80, 94, 104, 110, 112});
+        const std::vector<cv::Mat> jumping = discsAt({40, 70, 80, 88, 96, 104, 105});
+        for (DrawingMode mode : {DrawingMode::Scan, DrawingMode::Cel}) {
+            const MotionSettings picked = calibrateMotion(easing, mode);
+            QVERIFY(picked.flow != MotionFlow::Hold);
+            QVERIFY(picked.arcs);
+            MotionSettings straight = picked;
+            straight.arcs = false;
+            MotionAligner alongArcs(mode, picked), alongLines(mode, straight);
+            const DrawingsAround around = drawingsAround(easing, 2, 4);
+            QVERIFY(around.complete());
+            const cv::Mat arcs = alongArcs.inbetweensAt(easing[2], easing[4], {0.5}, around).front();
+            const cv::Mat lines = alongLines.inbetweensAt(easing[2], easing[4], {0.5}, around).front();
+            const double arcError = cv::norm(arcs, easing[3], cv::NORM_L1), lineError = cv::norm(lines, easing[3], cv::NORM_L1);
+            qInfo("absolute error of the middle drawing: along arcs %.1f, straight %.1f", arcError, lineError);
+            QVERIFY(arcError < 0.75 * lineError);
+
+            QVERIFY(!calibrateMotion(jumping, mode).arcs);
+        }
+    }
+
+    // Pairs reach the interpolator with the drawings around them: in a
+    // sequence, the drawing before and after each consecutive pair (none at
+    // the cut's ends, none that holds the drawing beside it); a pair a
+    // sheet asks for out of order, none; in an evaluation, the cut's
+    // drawings around the pair, never a held-out frame.
+    void pairsComeWithTheDrawingsAround()
+    {
+        QTemporaryDir dir;
+        Cut cut;
+        cut.folder = dir.filePath(QStringLiteral("cut")).toStdString();
+        for (float id : {1.f, 2.f, 3.f, 4.f, 4.f}) {
+            cut.drawings.push_back(tagged(id));
+            cut.files.push_back(cut.folder / ("d" + std::to_string(cut.files.size() + 1) + ".png"));
+        }
+        AroundRecorder recorder;
+        GenerationRequest request;
+        request.factor = 2;
+        request.outputFolder = dir.filePath(QStringLiteral("out")).toStdString();
+        QVERIFY(generateSequence(cut, recorder, request, nullptr, {}).ok());
+        using Call = std::array<float, 4>;
+        QCOMPARE(recorder.calls, (std::vector<Call>{{1, 2, -1, 3}, {2, 3, 1, 4}, {3, 4, 2, -1}}));
+
+        recorder.calls.clear();
+        QVERIFY(inbetweensOfDrawings(cut, recorder, 0, 2, 2).ok());
+        QVERIFY(inbetweensOfDrawings(cut, recorder, 2, 0, 2).ok());
+        QCOMPARE(recorder.calls, (std::vector<Call>{{1, 3, -1, -1}, {3, 1, -1, -1}}));
+
+        // Frames 1–7 of a sequence, every second one held out: the cut is
+        // 1, 3, 5, 7 and the pair 3 → 5 has 1 and 7 around it.
+        std::vector<cv::Mat> frames;
+        for (int i = 1; i <= 7; ++i)
+            frames.push_back(tagged(float(i)));
+        recorder.calls.clear();
+        QVERIFY(evaluateMethods(frames, holdOutSplit(7, 2), {&recorder}).ok());
+        QCOMPARE(recorder.calls, (std::vector<Call>{{1, 3, -1, 5}, {3, 5, 1, 7}, {5, 7, 3, -1}}));
+    }
+
     // runSideBySide: every task exactly once, on two threads; a task's
     // exception reaches the caller once both threads have stopped.
     void sideBySideRunsEachTaskOnce()
@@ -682,6 +809,10 @@ private Q_SLOTS:
                 picked[threads - 1] = calibrateMotion(cut, mode);
                 MotionAligner aligner(mode, picked[threads - 1]);
                 frames[threads - 1] = aligner.inbetweensAt(cut[1], cut[2], {0.25, 0.5, 0.75});
+                MotionSettings alongArcs = picked[threads - 1];
+                alongArcs.arcs = true;
+                for (const cv::Mat &frame : MotionAligner(mode, alongArcs).inbetweensAt(cut[1], cut[2], {0.25, 0.75}, drawingsAround(cut, 1, 2)))
+                    frames[threads - 1].push_back(frame);
                 const AlignedPair pair = aligner.alignTowardMiddle(cut[2], cut[3]);
                 frames[threads - 1].push_back(pair.first);
                 frames[threads - 1].push_back(pair.second);
@@ -690,7 +821,8 @@ private Q_SLOTS:
             QCOMPARE(int(picked[1].flow), int(picked[0].flow));
             QCOMPARE(picked[1].blur, picked[0].blur);
             QCOMPARE(picked[1].warpShare, picked[0].warpShare);
-            QCOMPARE(frames[1].size(), size_t(5));
+            QCOMPARE(picked[1].arcs, picked[0].arcs);
+            QCOMPARE(frames[1].size(), size_t(7));
             for (size_t k = 0; k < frames[0].size(); ++k) {
                 QCOMPARE(frames[0][k].size(), cut[1].size());
                 QCOMPARE(cv::norm(frames[0][k], frames[1][k], cv::NORM_INF), 0.0);

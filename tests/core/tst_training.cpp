@@ -488,6 +488,22 @@ private Q_SLOTS:
         QVERIFY(!TrainingSettings::fromJson(json, &error).has_value());
         QVERIFY(error.find("motionWarpShare") != std::string::npos);
     }
+
+    // Arcs are kept with the model; a model written before them moved
+    // straight and still does.
+    void motionArcsAreStored()
+    {
+        TrainingSettings settings = *presetSettings("aligned");
+        settings.motion = MotionSettings{MotionFlow::Blur, 0.01, 1.0, true};
+        QJsonObject json = settings.toJson();
+        std::string error;
+        QCOMPARE(TrainingSettings::fromJson(json, &error)->motion.arcs, true);
+        json.remove(QStringLiteral("motionArcs"));
+        QCOMPARE(TrainingSettings::fromJson(json, &error)->motion.arcs, false);
+        json[QStringLiteral("motionArcs")] = QStringLiteral("yes");
+        QVERIFY(!TrainingSettings::fromJson(json, &error).has_value());
+        QVERIFY(error.find("motionArcs") != std::string::npos);
+    }
 };
 
 QTEST_GUILESS_MAIN(TestTraining)
