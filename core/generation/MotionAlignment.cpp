@@ -417,12 +417,16 @@ cv::Mat arcDisplacement(const cv::Mat &toOther, const cv::Mat &toBefore, const c
         const cv::Vec2f *f = toOther.ptr<cv::Vec2f>(y), *b = toBefore.ptr<cv::Vec2f>(y), *w = after.ptr<cv::Vec2f>(y);
         cv::Vec2f *d = out.ptr<cv::Vec2f>(y);
         for (int x = 0; x < W; ++x) {
-            const cv::Vec2f u = -b[x];
-            cv::Vec2f c = towardBefore * (u - f[x]) + towardAfter * (w[x] - f[x]);
-            const float n = float(cv::norm(c)), most = limit * float(cv::norm(f[x]));
-            if (n > most)
-                c *= most / n;
-            d[x] = straight * f[x] + c;
+            const float fx = f[x][0], fy = f[x][1];
+            float cx = towardBefore * (-b[x][0] - fx) + towardAfter * (w[x][0] - fx);
+            float cy = towardBefore * (-b[x][1] - fy) + towardAfter * (w[x][1] - fy);
+            const float n2 = cx * cx + cy * cy, most = limit * std::sqrt(fx * fx + fy * fy);
+            if (n2 > most * most) {
+                const float shrink = most / std::sqrt(n2);
+                cx *= shrink;
+                cy *= shrink;
+            }
+            d[x] = cv::Vec2f(straight * fx + cx, straight * fy + cy);
         }
     }
     return out;

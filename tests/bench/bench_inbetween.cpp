@@ -889,16 +889,22 @@ GenResult measureGeneration(const Options &o, const std::string &label, double w
 // and in SPEC.md §5's order (1/4 and 3/4 from the generated 1/2, the base
 // class's inbetweens()), with the threads configured; and from the pair
 // again on one thread (OpenCV's and runSideBySide's), where the two
-// directions' flows cannot run side by side. The three alternate, so that drift in the machine's speed
-// reaches all alike.
+// directions' flows cannot run side by side; and from the pair along arcs
+// through the drawings around it (MotionSettings::arcs: two flows more).
+// The four alternate, so that drift in the machine's speed reaches all
+// alike.
 struct MotionPairTimes {
     double fromPair = 0;
     double specOrder = 0;
     double fromPairOneThread = 0;
+    double alongArcs = 0;
 };
-MotionPairTimes measureMotionPair(DrawingMode mode, const cv::Mat &a, const cv::Mat &b, int repeats)
+MotionPairTimes measureMotionPair(DrawingMode mode, const cv::Mat &a, const cv::Mat &b, const DrawingsAround &around, int repeats)
 {
     MotionInterpolator motion(mode, MotionSettings{});
+    MotionSettings withArcs;
+    withArcs.arcs = true;
+    MotionInterpolator motionAlongArcs(mode, withArcs);
     MotionPairTimes best;
     auto timed = [](auto &&run) {
         const auto t0 = Clock::now();
@@ -917,6 +923,8 @@ MotionPairTimes measureMotionPair(DrawingMode mode, const cv::Mat &a, const cv::
         best.fromPair = r == 0 ? direct : std::min(best.fromPair, direct);
         best.specOrder = r == 0 ? ordered : std::min(best.specOrder, ordered);
         best.fromPairOneThread = r == 0 ? single : std::min(best.fromPairOneThread, single);
+        const double arcs = timed([&] { return motionAlongArcs.inbetweens(a, b, 4, around); });
+        best.alongArcs = r == 0 ? arcs : std::min(best.alongArcs, arcs);
     }
     return best;
 }
@@ -1401,20 +1409,24 @@ int main(int argc, char **argv)
     if (want("motion")) {
         const cv::Size frame = o.quick ? cv::Size(877, 620) : cv::Size(1754, 1240);
         const int repeats = o.repeats > 0 ? o.repeats : (o.quick ? 1 : 5);
-        const std::vector<cv::Mat> pair = renderFrames(randomScene(7), 2, frame);
+        // Four consecutive drawings: the pair is the middle two.
+        const std::vector<cv::Mat> drawings = renderFrames(randomScene(7), 4, frame);
+        const DrawingsAround around{drawings[0], drawings[3]};
         std::printf("\n== 7. Motion alone at x4 (MotionInterpolator, one pair of %dx%d synthetic drawings, best of %d, %d threads) ==\n",
                     frame.width, frame.height, repeats, cv::getNumThreads());
-        std::printf("   %-5s %16s %16s %9s %18s\n", "mode", "from the pair s", "SPEC 5 order s", "speed-up", "pair, 1 thread s");
+        std::printf("   %-5s %16s %16s %9s %18s %15s\n", "mode", "from the pair s", "SPEC 5 order s", "speed-up", "pair, 1 thread s",
+                    "along arcs s");
         QJsonArray motionJson;
         for (DrawingMode mode : {DrawingMode::Scan, DrawingMode::Cel}) {
             const char *name = mode == DrawingMode::Scan ? "scan" : "cel";
-            const MotionPairTimes times = measureMotionPair(mode, pair[0], pair[1], repeats);
+            const MotionPairTimes times = measureMotionPair(mode, drawings[1], drawings[2], around, repeats);
             const double direct = times.fromPair, bisected = times.specOrder;
             checkFigure(std::string("motion alone ") + name + " from the pair seconds", direct);
             checkFigure(std::string("motion alone ") + name + " SPEC order seconds", bisected);
             checkFigure(std::string("motion alone ") + name + " from the pair, one thread seconds", times.fromPairOneThread);
-            std::printf("   %-5s %16.3f %16.3f %8.2fx %18.3f\n", name, direct, bisected, direct > 0 ? bisected / direct : 0.0,
-                        times.fromPairOneThread);
+            checkFigure(std::string("motion alone ") + name + " along arcs seconds", times.alongArcs);
+            std::printf("   %-5s %16.3f %16.3f %8.2fx %18.3f %15.3f\n", name, direct, bisected, direct > 0 ? bisected / direct : 0.0,
+                        times.fromPairOneThread, times.alongArcs);
             QJsonObject j;
             j[qs("mode")] = qs(name);
             j[qs("width")] = frame.width;
@@ -1422,6 +1434,7 @@ int main(int argc, char **argv)
             j[qs("seconds_from_pair")] = direct;
             j[qs("seconds_spec_order")] = bisected;
             j[qs("seconds_from_pair_one_thread")] = times.fromPairOneThread;
+            j[qs("seconds_along_arcs")] = times.alongArcs;
             j[qs("opencv_threads")] = cv::getNumThreads();
             motionJson.append(j);
         }
