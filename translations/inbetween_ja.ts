@@ -1548,8 +1548,8 @@ Run &apos;inbetween COMMAND --help&apos; for the options of a command.</source>
         <translation>%1、クロスフェードと %2 % 混合</translation>
     </message>
     <message>
-        <source>%1, along arcs through the drawings around each pair</source>
-        <translation>%1、前後の原画を通る軌道（アーク）に沿って</translation>
+        <source>%1, along arcs</source>
+        <translation>%1、アーク（前後の原画を通る軌道）に沿って</translation>
     </message>
 </context>
 <context>

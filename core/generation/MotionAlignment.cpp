@@ -59,7 +59,7 @@ QString motionText(const MotionSettings &motion, DrawingMode mode)
     if (motion.flow != MotionFlow::Hold && mode == DrawingMode::Cel && motion.warpShare < 1.0)
         text = MotionText::tr("%1, blended %2 % with the cross-fade").arg(text).arg(std::lround((1.0 - motion.warpShare) * 100));
     if (motion.flow != MotionFlow::Hold && motion.arcs)
-        text = MotionText::tr("%1, along arcs through the drawings around each pair").arg(text);
+        text = MotionText::tr("%1, along arcs").arg(text);
     return text;
 }
 } // namespace
