@@ -52,6 +52,19 @@ bool isHold(const cv::Mat &a, const cv::Mat &b)
     return maxDiff < 2.0 / 255.0;
 }
 
+DrawingsAround drawingsAround(const std::vector<cv::Mat> &sequence, int first, int second)
+{
+    DrawingsAround around;
+    const int step = second - first, before = first - step, after = second + step;
+    if (step <= 0 || first < 0 || size_t(second) >= sequence.size())
+        return around;
+    if (before >= 0 && !isHold(sequence[size_t(before)], sequence[size_t(first)]))
+        around.before = sequence[size_t(before)];
+    if (size_t(after) < sequence.size() && !isHold(sequence[size_t(after)], sequence[size_t(second)]))
+        around.after = sequence[size_t(after)];
+    return around;
+}
+
 std::vector<cv::Mat> inbetweensForPair(Interpolator &interpolator, const cv::Mat &a, const cv::Mat &b, int factor,
                                        const DrawingsAround &around)
 {

@@ -35,6 +35,12 @@ std::string frameFileName(int index, const std::string &extension = ".png");
 // Two drawings are a hold when they are practically identical.
 bool isHold(const cv::Mat &a, const cv::Mat &b);
 
+// The neighbours of the pair (first, second) of `sequence` (0-based), at
+// the pair's own spacing: `first − step` and `second + step`, step =
+// second − first. A neighbour that holds the drawing beside it (isHold) is
+// left out: its flow says nothing about how the pair moves.
+DrawingsAround drawingsAround(const std::vector<cv::Mat> &sequence, int first, int second);
+
 // The inbetweens of one pair, in order (1 for factor 2, 3 for factor 4).
 // `around`: the drawings before a and after b (Interpolator::inbetweens).
 std::vector<cv::Mat> inbetweensForPair(Interpolator &interpolator, const cv::Mat &a, const cv::Mat &b, int factor,

@@ -2,14 +2,21 @@
 // Something that makes the drawings between two drawings. The network is
 // one; the motion alone and the evaluation baselines are others.
 
-#include "generation/MotionAlignment.h"
-
 #include <opencv2/core.hpp>
 
 #include <string>
 #include <vector>
 
 namespace ib {
+
+// The drawings before the first and after the second drawing of a pair, in
+// the cut's order; empty where the cut has none (its ends) or holds them
+// (drawingsAround(), Generation.h).
+struct DrawingsAround {
+    cv::Mat before;
+    cv::Mat after;
+    bool complete() const { return !before.empty() && !after.empty(); }
+};
 
 class Interpolator {
 public:
@@ -24,7 +31,7 @@ public:
     // frame. An interpolator that can place a drawing anywhere between the
     // two (the motion alone) makes each from the pair itself instead.
     // `around`: the drawings before and after the pair where the cut has
-    // them (drawingsAround()); only the motion alone moves along arcs
+    // them (drawingsAround(), Generation.h); only the motion alone moves along arcs
     // through them (MotionSettings::arcs), the others leave them unread.
     // Every override repeats the default, so a call reads the same whatever
     // the static type.

@@ -382,19 +382,6 @@ cv::Mat MotionAligner::firstTowardMiddle(const cv::Mat &first, const cv::Mat &se
     return moveLinesByFlow(first, flow(first, second), 0.5);
 }
 
-DrawingsAround drawingsAround(const std::vector<cv::Mat> &sequence, int first, int second)
-{
-    DrawingsAround around;
-    const int step = second - first, before = first - step, after = second + step;
-    if (step <= 0 || first < 0 || size_t(second) >= sequence.size())
-        return around;
-    if (before >= 0 && !isHold(sequence[size_t(before)], sequence[size_t(first)]))
-        around.before = sequence[size_t(before)];
-    if (size_t(after) < sequence.size() && !isHold(sequence[size_t(after)], sequence[size_t(second)]))
-        around.after = sequence[size_t(after)];
-    return around;
-}
-
 cv::Mat arcDisplacement(const cv::Mat &toOther, const cv::Mat &toBefore, const cv::Mat &afterFromOther, double t)
 {
     CV_Assert(toOther.type() == CV_32FC2 && toBefore.type() == CV_32FC2 && afterFromOther.type() == CV_32FC2);

@@ -24,6 +24,7 @@
 // Not thread-safe: owns up to two cv::DISOpticalFlow objects (one per
 // direction, which it runs side by side); use one instance per thread.
 
+#include "generation/Interpolator.h"
 #include "io/Cut.h"
 
 #include <opencv2/core.hpp>
@@ -63,20 +64,6 @@ struct MotionSettings {
     // Measured in docs/quality.md, "Arcs through the drawings around".
     bool arcs = false;
 };
-
-// The drawings before the first and after the second drawing of a pair, in
-// the cut's order; empty where the cut has none (its ends) or holds them.
-struct DrawingsAround {
-    cv::Mat before;
-    cv::Mat after;
-    bool complete() const { return !before.empty() && !after.empty(); }
-};
-
-// The neighbours of the pair (first, second) of `sequence` (0-based), at
-// the pair's own spacing: `first − step` and `second + step`, step =
-// second − first. A neighbour identical to the drawing beside it (a hold)
-// is left out: its flow says nothing about how the pair moves.
-DrawingsAround drawingsAround(const std::vector<cv::Mat> &sequence, int first, int second);
 
 // Where a pixel of drawing a (time 0) lies at time t of its way to drawing
 // b (time 1) on the uniform Catmull-Rom curve through a's neighbours:
