@@ -14,6 +14,7 @@ add_library(gui STATIC
     ExportWorker.h ExportWorker.cpp
     ExportDialog.h ExportDialog.cpp
     CutSession.h CutSession.cpp
+    StatusLine.h StatusLine.cpp
     MainWindow.h MainWindow.cpp
 )
 target_include_directories(gui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -4,6 +4,7 @@
 #include "FrameCache.h"
 #include "GenerationWorker.h"
 #include "OnionSkinPanel.h"
+#include "StatusLine.h"
 #include "TimesheetView.h"
 #include "TrainingPanel.h"
 #include "TrainingWorker.h"
@@ -201,6 +202,16 @@ QString withCorrectionUse(const QString &status, const QString &correctionUse)
     return correctionUse.isEmpty() ? status : status + QLatin1Char('\n') + correctionUse;
 }
 
+// Column `index` of `sheet`, or the nearest it has (the window keeps one
+// column index for the cut's sheet and the result's, which may have fewer);
+// null when it has none.
+const Column *columnNearest(const Timesheet &sheet, int index)
+{
+    if (sheet.columns.empty())
+        return nullptr;
+    return &sheet.columns[size_t(std::clamp(index, 0, int(sheet.columns.size()) - 1))];
+}
+
 } // namespace
 
 MainWindow::MainWindow(const StudioOptions &options, QWidget *parent) : QMainWindow(parent), m_options(options)
@@ -224,6 +235,10 @@ MainWindow::MainWindow(const StudioOptions &options, QWidget *parent) : QMainWin
     createActions();
     createMenus();
 
+    // A normal widget: an action's status tip still shows over it while
+    // the pointer is on the action.
+    m_statusLine = new StatusLine(this);
+    statusBar()->addWidget(m_statusLine, 1);
     m_frameLabel = new QLabel(this);
     statusBar()->addPermanentWidget(m_frameLabel);
     m_jobProgress = new QProgressBar(this);
@@ -1261,7 +1276,7 @@ void MainWindow::updateFrameStatus()
 void MainWindow::setStatus(const QString &text, int timeoutMs)
 {
     m_lastStatus = text;
-    statusBar()->showMessage(text, timeoutMs);
+    m_statusLine->showText(text, timeoutMs);
 }
 
 void MainWindow::updateTitle()
@@ -1573,9 +1588,8 @@ void MainWindow::showExportDialog()
     const bool hasGenerated = result && m_session.availableGeneratedCount() > 0;
     const int frames = std::max(m_session.sheet().duration, result ? result->duration : 0);
     const Timesheet &shown = m_session.sheet();
-    const QString columnName = shown.columns.empty()
-        ? QString()
-        : QString::fromStdString(shown.columns[size_t(std::clamp(m_column, 0, int(shown.columns.size()) - 1))].name);
+    const Column *shownColumn = columnNearest(shown, m_column);
+    const QString columnName = shownColumn ? QString::fromStdString(shownColumn->name) : QString();
     ExportDialog dialog(initial, frames, hasGenerated, mp4State == 1, mp4Why, m_session.factor(), columnName, this);
     if (dialog.exec() != QDialog::Accepted)
         return;
@@ -1635,14 +1649,14 @@ bool MainWindow::startExport(const ExportChoice &choice)
         return fail(tr("Choose where to export"));
     const bool useResult = choice.includeGenerated && m_session.resultSheet();
     const Timesheet &sheet = useResult ? *m_session.resultSheet() : m_session.sheet();
-    if (sheet.columns.empty())
+    const Column *column = columnNearest(sheet, m_column);
+    if (!column)
         return fail(tr("The timesheet has no columns"));
-    const Column &column = sheet.columns[size_t(std::clamp(m_column, 0, int(sheet.columns.size()) - 1))];
 
     ExportJob job;
     job.writeImages = choice.kind != ExportChoice::Kind::XdtsOnly;
     if (job.writeImages) {
-        auto frames = framesOfSheetColumn(*m_session.cut(), m_session.ids(), column, sheet.duration,
+        auto frames = framesOfSheetColumn(*m_session.cut(), m_session.ids(), *column, sheet.duration,
                                           m_session.generatedFolder().toStdString(), m_session.factor(), choice.followTiming);
         if (!frames.ok()) {
             // The shared message suits the command line; here there is one
@@ -1651,10 +1665,10 @@ bool MainWindow::startExport(const ExportChoice &choice)
             QString message = QString::fromStdString(frames.status().message);
             const auto originalsOnly = [&] {
                 const Timesheet &own = m_session.sheet();
-                if (own.columns.empty())
+                const Column *ownColumn = columnNearest(own, m_column);
+                if (!ownColumn)
                     return false;
-                const Column &ownColumn = own.columns[size_t(std::clamp(m_column, 0, int(own.columns.size()) - 1))];
-                return framesOfSheetColumn(*m_session.cut(), m_session.ids(), ownColumn, own.duration,
+                return framesOfSheetColumn(*m_session.cut(), m_session.ids(), *ownColumn, own.duration,
                                            m_session.generatedFolder().toStdString(), m_session.factor(), choice.followTiming)
                     .ok();
             };

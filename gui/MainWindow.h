@@ -27,6 +27,7 @@
 class QAction;
 class QActionGroup;
 class QLabel;
+class StatusLine;
 class QMenu;
 class QProgressBar;
 class QDockWidget;
@@ -201,6 +202,7 @@ private:
     QElapsedTimer m_playClock;
     int m_playStartFrame = 0;
     QProgressBar *m_jobProgress = nullptr;
+    StatusLine *m_statusLine = nullptr; // the last message (setStatus)
     QLabel *m_frameLabel = nullptr;
     QMenu *m_recentMenu = nullptr;
     QHash<QString, QAction *> m_actions;

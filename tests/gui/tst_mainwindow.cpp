@@ -8,6 +8,7 @@
 #include "GenerationWorker.h"
 #include "MainWindow.h"
 #include "OnionSkinPanel.h"
+#include "StatusLine.h"
 #include "TestSupport.h"
 #include "TimesheetView.h"
 #include "TrainingPanel.h"
@@ -933,6 +934,37 @@ private Q_SLOTS:
         QVERIFY(w.session().drawingCount() >= 3);
         // The sample is never written to: its project lives in the data folder.
         QVERIFY(!w.session().projectFile.startsWith(sample));
+    }
+
+    // A message longer than the status bar keeps its start and its end (the
+    // folder a result went to) with the middle cut, and all of it in the
+    // tooltip; a timed message clears unless another replaced it.
+    void statusLineKeepsBothEndsOfALongMessage()
+    {
+        StatusLine line;
+        line.resize(240, 20);
+        line.show(); // a hidden widget gets its resize events only when shown
+        QVERIFY(QTest::qWaitForWindowExposed(&line));
+        const QString message = QStringLiteral("Generated ×4: 97 frames in /home/animator/projects/episode 12/cut 034/result");
+        line.showText(message);
+        QCOMPARE(line.fullText(), message);
+        QCOMPARE(line.toolTip(), message);
+        const QString shown = line.text();
+        QVERIFY2(shown.size() < message.size(), qPrintable(shown));
+        QVERIFY2(shown.startsWith(QStringLiteral("Gen")), qPrintable(shown));
+        QVERIFY2(shown.endsWith(QStringLiteral("sult")), qPrintable(shown));
+        QVERIFY2(shown.contains(QChar(0x2026)), qPrintable(shown));
+        QVERIFY(line.fontMetrics().horizontalAdvance(shown) <= line.contentsRect().width());
+        line.resize(2000, 20);
+        QCOMPARE(line.text(), message);
+
+        line.showText(QStringLiteral("first"), 50);
+        line.showText(QStringLiteral("second"));
+        QTest::qWait(150);
+        QCOMPARE(line.fullText(), QStringLiteral("second"));
+        line.showText(QStringLiteral("third"), 50);
+        QTRY_COMPARE(line.fullText(), QString());
+        QCOMPARE(line.text(), QString());
     }
 };
 
