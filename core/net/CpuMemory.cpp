@@ -184,11 +184,16 @@ bool installCpuMemoryCache()
         // this the threshold stays low and every OpenCV image above 128 KiB
         // (tiles, masks, frames) is mapped, faulted in and unmapped again
         // (measured: a ¼-width frame took 0.79 s instead of 0.35 s). Fixed
-        // values keep what the dynamic rule reached before; the heap's top
-        // is returned to the system beyond 128 MiB, and all free memory at
-        // the end of a job (releaseCachedCpuMemory).
+        // values keep what the dynamic rule reached before.
+        // The heap's free top goes back to the system only beyond 1 GiB
+        // (at most the cache's limit), and all free memory at the end of a
+        // job (releaseCachedCpuMemory). A job's images and flows come and
+        // go a pair at a time, and at 128 MiB a large pair's freed top was
+        // trimmed after every pair and faulted in again on the next: the
+        // motion along arcs at ×4 of a 1754×1240 pair of cels took 1.49 s
+        // instead of 0.93 on one thread (docs/benchmarks.md).
         mallopt(M_MMAP_THRESHOLD, 32 << 20);
-        mallopt(M_TRIM_THRESHOLD, 128 << 20);
+        mallopt(M_TRIM_THRESHOLD, int(std::min<size_t>(size_t(1) << 30, cacheLimitBytes())));
         // Priority above the default allocator's (0); the allocator lives
         // as long as the process.
         c10::SetCPUAllocator(new CachingCpuAllocator, 1);

@@ -15,8 +15,8 @@
 // the system), and releaseCachedCpuMemory() returns all of it — called when
 // a training run or a generation ends, so an idle studio does not keep the
 // memory of its last job. Installing it also fixes glibc's mmap threshold
-// at 32 MiB (see installCpuMemoryCache) so that OpenCV's images below that
-// keep coming from the reused heap.
+// at 32 MiB and its trim threshold at 1 GiB (see installCpuMemoryCache) so
+// that OpenCV's images below 32 MiB keep coming from the reused heap.
 //
 // Not installed under AddressSanitizer (reusing buffers would hide
 // use-after-free from it), nor when the environment sets
