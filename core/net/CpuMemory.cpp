@@ -3,6 +3,7 @@
 #include <c10/core/CPUAllocator.h>
 #include <c10/core/impl/alloc_cpu.h>
 #include <c10/util/Exception.h>
+#include <opencv2/core/mat.hpp>
 
 #include <atomic>
 #include <cstdlib>
@@ -87,7 +88,9 @@ void freeBuffer(void *p)
     std::free(p);
 }
 
-void *allocateLarge(size_t n)
+// A buffer of at least n bytes from the cache or the system; null when
+// there is not enough memory.
+void *allocateLargeOrNull(size_t n)
 {
     const size_t size = roundUp(n, kBufferAlignment);
     Cache &c = cache();
@@ -132,7 +135,8 @@ void *allocateLarge(size_t n)
         if (posix_memalign(&p, kBufferAlignment, size) != 0)
             p = nullptr;
     }
-    TORCH_CHECK(p, "not enough memory: tried to allocate ", n, " bytes");
+    if (!p)
+        return nullptr;
 #ifdef MADV_HUGEPAGE
     madvise(p, size, MADV_HUGEPAGE); // best effort: fewer, larger page faults
 #endif
@@ -147,10 +151,72 @@ class CachingCpuAllocator final : public c10::Allocator {
 public:
     c10::DataPtr allocate(size_t n) const override
     {
-        void *p = n < kLargeBuffer ? c10::alloc_cpu(n) : allocateLarge(n);
+        void *p = nullptr;
+        if (n < kLargeBuffer) {
+            p = c10::alloc_cpu(n);
+        } else {
+            p = allocateLargeOrNull(n);
+            TORCH_CHECK(p, "not enough memory: tried to allocate ", n, " bytes");
+        }
         return {p, p, &freeBuffer, c10::Device(c10::DeviceType::CPU)};
     }
     c10::DeleterFnPtr raw_deleter() const override { return &freeBuffer; }
+};
+
+// OpenCV's images from kLargeImage up, from the same cache: glibc maps
+// every block above its mmap threshold (32 MiB at most) afresh and unmaps
+// it on free, so each such image (a 2480×3508 scan is 104 MB as RGB
+// floats) had all its pages faulted in and zeroed again. Below that, the
+// heap reuses them already. Everything else as OpenCV's own StdMatAllocator.
+constexpr size_t kLargeImage = size_t(32) << 20;
+
+class CachingMatAllocator final : public cv::MatAllocator {
+public:
+    cv::UMatData *allocate(int dims, const int *sizes, int type, void *data0, size_t *step, cv::AccessFlag,
+                           cv::UMatUsageFlags) const override
+    {
+        size_t total = CV_ELEM_SIZE(type);
+        for (int i = dims - 1; i >= 0; --i) {
+            if (step) {
+                if (data0 && step[i] != cv::Mat::AUTO_STEP) {
+                    CV_Assert(total <= step[i]);
+                    total = step[i];
+                } else {
+                    step[i] = total;
+                }
+            }
+            total *= size_t(sizes[i]);
+        }
+        uchar *data = static_cast<uchar *>(data0);
+        if (!data) {
+            data = static_cast<uchar *>(total >= kLargeImage ? allocateLargeOrNull(total) : cv::fastMalloc(total));
+            if (!data)
+                throw std::bad_alloc();
+        }
+        auto *u = new cv::UMatData(this);
+        u->data = u->origdata = data;
+        u->size = total;
+        if (data0)
+            u->flags |= cv::UMatData::USER_ALLOCATED;
+        return u;
+    }
+
+    bool allocate(cv::UMatData *u, cv::AccessFlag, cv::UMatUsageFlags) const override { return u != nullptr; }
+
+    void deallocate(cv::UMatData *u) const override
+    {
+        if (!u)
+            return;
+        CV_Assert(u->urefcount == 0 && u->refcount == 0);
+        if (!(u->flags & cv::UMatData::USER_ALLOCATED)) {
+            if (u->size >= kLargeImage)
+                freeBuffer(u->origdata);
+            else
+                cv::fastFree(u->origdata);
+            u->origdata = nullptr;
+        }
+        delete u;
+    }
 };
 
 } // namespace
@@ -197,6 +263,8 @@ bool installCpuMemoryCache()
         // Priority above the default allocator's (0); the allocator lives
         // as long as the process.
         c10::SetCPUAllocator(new CachingCpuAllocator, 1);
+        // Mats allocated before keep the allocator they were made with.
+        cv::Mat::setDefaultAllocator(new CachingMatAllocator);
         g_active.store(true);
         return true;
 #endif

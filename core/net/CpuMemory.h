@@ -1,5 +1,5 @@
 #pragma once
-// A cache of large CPU tensor buffers for LibTorch.
+// A cache of large CPU buffers for LibTorch's tensors and OpenCV's images.
 //
 // LibTorch's CPU allocator hands every tensor to malloc, and glibc serves
 // blocks above 32 MiB with a fresh mmap each time and unmaps them on free.
@@ -8,7 +8,11 @@
 // and zeroed by the kernel again on every tile: measured here, that was
 // 2.1 s of a 3.3 s forward pass (docs/benchmarks.md). Shapes repeat from
 // tile to tile and from step to step, so keeping freed buffers of 1 MiB and
-// more and handing them out again removes that cost.
+// more and handing them out again removes that cost. OpenCV's images of
+// 32 MiB and more (cv::Mat's default allocator) come from the same cache,
+// for the same reason: a 2480×3508 scan is 104 MB as RGB floats, and
+// generating ×4 from motion alone on a cut of 3200×2000 drawings spent a
+// fifth of its time faulting such pages in (docs/benchmarks.md).
 //
 // Buffers are 2 MiB-aligned and marked for transparent huge pages, the
 // cache holds at most cacheLimitBytes() (freed buffers beyond it go back to
@@ -52,7 +56,7 @@ public:
 
 struct CpuMemoryStats {
     size_t cachedBytes = 0;   // freed buffers kept for reuse
-    size_t liveBytes = 0;     // buffers of 1 MiB and more in use by tensors
+    size_t liveBytes = 0;     // buffers in use: tensors' of 1 MiB and more, images' of 32 MiB and more
     size_t hits = 0;          // allocations served from the cache
     size_t misses = 0;        // allocations of 1 MiB and more that were not
 };

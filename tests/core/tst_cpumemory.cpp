@@ -2,11 +2,13 @@
 // comes back for the next tensor of its size, small tensors and much
 // smaller requests do not take cached buffers, the limit holds, a job's end
 // frees the cache, and tensors allocated and freed on several threads keep
-// their contents.
+// their contents; OpenCV's large images share the cache.
 #include "TestSupport.h"
 #include "net/CpuMemory.h"
 
 #include <QtTest>
+
+#include <opencv2/core.hpp>
 
 #include <thread>
 
@@ -141,6 +143,53 @@ private Q_SLOTS:
             QCOMPARE(wrong[size_t(t)], 0);
         QCOMPARE(cpuMemoryStats().liveBytes, size_t(0));
         QVERIFY(cpuMemoryStats().hits > 0);
+    }
+
+    // OpenCV's images of 32 MiB and more come from the cache as tensors do;
+    // smaller ones and images on the caller's own memory do not touch it.
+    void largeImagesAreServedFromTheCache()
+    {
+        // 2048 × 1366 RGB floats: 33.6 MB, rounded up to 34 MiB.
+        const cv::Size large(2048, 1366);
+        const size_t largeBytes = 34 * kMiB;
+        cv::Mat a(large, CV_32FC3, cv::Scalar(0.25f, 0.5f, 0.75f));
+        const uchar *first = a.data;
+        QCOMPARE(cpuMemoryStats().liveBytes, largeBytes);
+        cv::Mat shared = a; // a second header on the same buffer
+        a.release();
+        QCOMPARE(cpuMemoryStats().liveBytes, largeBytes);
+        QCOMPARE(shared.at<cv::Vec3f>(1365, 2047), cv::Vec3f(0.25f, 0.5f, 0.75f));
+        shared.release();
+        QCOMPARE(cpuMemoryStats().liveBytes, size_t(0));
+        QCOMPARE(cpuMemoryStats().cachedBytes, largeBytes);
+        const size_t hits = cpuMemoryStats().hits;
+        cv::Mat b(large, CV_32FC3);
+        QCOMPARE(static_cast<const uchar *>(b.data), first);
+        QCOMPARE(cpuMemoryStats().hits, hits + 1);
+        b.setTo(cv::Scalar::all(1.0));
+        cv::Mat copy = b.clone(); // another of the same size: a new buffer
+        QVERIFY(copy.data != b.data);
+        QCOMPARE(cpuMemoryStats().liveBytes, 2 * largeBytes);
+        QCOMPARE(cv::norm(copy, b, cv::NORM_INF), 0.0);
+        b.release();
+        copy.release();
+        QCOMPARE(cpuMemoryStats().cachedBytes, 2 * largeBytes);
+
+        // Under 32 MiB (a 1754×1240 drawing, 26 MB): glibc's heap, not the cache.
+        releaseCachedCpuMemory();
+        {
+            cv::Mat drawing(1240, 1754, CV_32FC3, cv::Scalar::all(1.0));
+            QCOMPARE(cpuMemoryStats().liveBytes, size_t(0));
+        }
+        QCOMPARE(cpuMemoryStats().cachedBytes, size_t(0));
+        // The caller's memory stays the caller's.
+        std::vector<float> own(size_t(large.area()) * 3, 0.5f);
+        {
+            cv::Mat view(large, CV_32FC3, own.data());
+            QCOMPARE(cpuMemoryStats().liveBytes, size_t(0));
+        }
+        QCOMPARE(cpuMemoryStats().cachedBytes, size_t(0));
+        QCOMPARE(own.back(), 0.5f);
     }
 };
 
