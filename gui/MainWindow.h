@@ -27,7 +27,6 @@
 class QAction;
 class QActionGroup;
 class QLabel;
-class StatusLine;
 class QMenu;
 class QProgressBar;
 class QDockWidget;
@@ -35,6 +34,7 @@ class QDockWidget;
 namespace ib {
 
 class FrameCache;
+class StatusLine;
 class TimesheetView;
 class OnionSkinPanel;
 class TrainingPanel;

@@ -3,6 +3,8 @@
 #include <QFontMetrics>
 #include <QResizeEvent>
 
+namespace ib {
+
 StatusLine::StatusLine(QWidget *parent) : QLabel(parent)
 {
     // Takes what the bar can spare and never widens the window.
@@ -39,3 +41,5 @@ void StatusLine::elide()
     const int room = contentsRect().width();
     setText(room > 0 ? fontMetrics().elidedText(m_text, Qt::ElideMiddle, room) : m_text);
 }
+
+} // namespace ib

@@ -9,6 +9,8 @@
 #include <QLabel>
 #include <QTimer>
 
+namespace ib {
+
 class StatusLine : public QLabel {
     Q_OBJECT
 public:
@@ -30,3 +32,5 @@ private:
     QString m_text;
     QTimer m_clearTimer;
 };
+
+} // namespace ib

@@ -31,6 +31,9 @@ namespace {
 constexpr size_t kLargeBuffer = size_t(1) << 20;   // cached from this size up
 constexpr size_t kBufferAlignment = size_t(2) << 20; // a transparent huge page
 constexpr size_t kMaxCacheBytes = size_t(4) << 30;
+// glibc's mmap threshold, fixed at its highest (installCpuMemoryCache):
+// blocks from this size up are mapped afresh and unmapped on free.
+constexpr size_t kMmapThreshold = size_t(32) << 20;
 
 size_t roundUp(size_t n, size_t to) { return (n + to - 1) / to * to; }
 
@@ -163,12 +166,11 @@ public:
     c10::DeleterFnPtr raw_deleter() const override { return &freeBuffer; }
 };
 
-// OpenCV's images from kLargeImage up, from the same cache: glibc maps
-// every block above its mmap threshold (32 MiB at most) afresh and unmaps
-// it on free, so each such image (a 2480×3508 scan is 104 MB as RGB
-// floats) had all its pages faulted in and zeroed again. Below that, the
-// heap reuses them already. Everything else as OpenCV's own StdMatAllocator.
-constexpr size_t kLargeImage = size_t(32) << 20;
+// OpenCV's images from kMmapThreshold up, from the same cache: glibc maps
+// each such block afresh and unmaps it on free, so every such image (a
+// 2480×3508 scan is 104 MB as RGB floats) had all its pages faulted in and
+// zeroed again. Below that, the heap reuses them already. Everything else
+// as OpenCV's own StdMatAllocator.
 
 class CachingMatAllocator final : public cv::MatAllocator {
 public:
@@ -189,7 +191,7 @@ public:
         }
         uchar *data = static_cast<uchar *>(data0);
         if (!data) {
-            data = static_cast<uchar *>(total >= kLargeImage ? allocateLargeOrNull(total) : cv::fastMalloc(total));
+            data = static_cast<uchar *>(total >= kMmapThreshold ? allocateLargeOrNull(total) : cv::fastMalloc(total));
             if (!data)
                 throw std::bad_alloc();
         }
@@ -209,7 +211,7 @@ public:
             return;
         CV_Assert(u->urefcount == 0 && u->refcount == 0);
         if (!(u->flags & cv::UMatData::USER_ALLOCATED)) {
-            if (u->size >= kLargeImage)
+            if (u->size >= kMmapThreshold)
                 freeBuffer(u->origdata);
             else
                 cv::fastFree(u->origdata);
@@ -258,7 +260,7 @@ bool installCpuMemoryCache()
         // trimmed after every pair and faulted in again on the next: the
         // motion along arcs at ×4 of a 1754×1240 pair of cels took 1.49 s
         // instead of 0.93 on one thread (docs/benchmarks.md).
-        mallopt(M_MMAP_THRESHOLD, 32 << 20);
+        mallopt(M_MMAP_THRESHOLD, int(kMmapThreshold));
         mallopt(M_TRIM_THRESHOLD, int(std::min<size_t>(size_t(1) << 30, cacheLimitBytes())));
         // Priority above the default allocator's (0); the allocator lives
         // as long as the process.
