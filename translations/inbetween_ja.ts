@@ -1551,6 +1551,10 @@ Run &apos;inbetween COMMAND --help&apos; for the options of a command.</source>
         <source>%1, along arcs</source>
         <translation>%1、アーク（前後の原画を通る軌道）に沿って</translation>
     </message>
+    <message>
+        <source>three flows fused region by region</source>
+        <translation>三つのオプティカルフローを領域ごとに合成</translation>
+    </message>
 </context>
 <context>
     <name>PresetText</name>

@@ -41,7 +41,109 @@ cv::Mat distanceField(const cv::Mat &rgb)
     distance.convertTo(out, CV_8U, -255.0 / reach, 255.0);
     return out;
 }
+
+// Where each pixel p lands, p + flow(p), as a map for cv::remap.
+cv::Mat landingPoints(const cv::Mat &flow)
+{
+    cv::Mat landing(flow.size(), CV_32FC2);
+    for (int y = 0; y < flow.rows; ++y) {
+        const cv::Vec2f *f = flow.ptr<cv::Vec2f>(y);
+        cv::Vec2f *m = landing.ptr<cv::Vec2f>(y);
+        for (int x = 0; x < flow.cols; ++x)
+            m[x] = cv::Vec2f(float(x) + f[x][0], float(y) + f[x][1]);
+    }
+    return landing;
+}
+
+// Ink (gray < 0.99, the chamfer distance's line) next to paper, 255; a line
+// less than three pixels wide is all edge, a filled shape its outline.
+cv::Mat lineEdges(const cv::Mat &rgb)
+{
+    cv::Mat gray, ink, inside, edges;
+    cv::cvtColor(rgb, gray, cv::COLOR_RGB2GRAY);
+    cv::compare(gray, kLineThreshold, ink, cv::CMP_LT);
+    cv::erode(ink, inside, cv::Mat::ones(3, 3, CV_8U));
+    cv::subtract(ink, inside, edges);
+    return edges;
+}
+
+// The fusion's reach (also its smoothing) and sharpness (fuseLineFlows),
+// picked in tools/quality-lab/fuse_flows.py on the five moving line-art
+// sequences of ../shared/data among reaches of 0.5 and 1 %, smoothings of
+// 0.5–2 % and sharpnesses of 0.5–2 px; the sequences of our own making,
+// which the lab never saw, checked them (docs/quality.md).
+constexpr double kFusionReach = 0.005; // σ, share of the shorter side
+constexpr double kFusionSharpness = 1.0; // px of score per factor e of weight
 } // namespace
+
+cv::Mat fuseLineFlows(const std::vector<cv::Mat> &candidates, const cv::Mat &from, const cv::Mat &to, size_t fallback)
+{
+    CV_Assert(!candidates.empty() && fallback < candidates.size());
+    for (const cv::Mat &c : candidates)
+        CV_Assert(c.type() == CV_32FC2 && c.size() == from.size());
+    const cv::Mat fromEdges = lineEdges(from), toEdges = lineEdges(to);
+    if (cv::countNonZero(fromEdges) == 0 || cv::countNonZero(toEdges) == 0)
+        return candidates[fallback].clone(); // nothing to score by
+    const int W = from.cols, H = from.rows;
+    const double sigma = std::max(1.0, kFusionReach * std::min(W, H));
+
+    cv::Mat notEdge, distanceToEdges, edgeWeight, edgeDensity;
+    cv::compare(toEdges, 0, notEdge, cv::CMP_EQ);
+    cv::distanceTransform(notEdge, distanceToEdges, cv::DIST_L2, 5);
+    fromEdges.convertTo(edgeWeight, CV_32F, 1.0 / 255.0);
+    cv::GaussianBlur(edgeWeight, edgeDensity, cv::Size(), sigma);
+
+    // Each candidate's score: the distance where it carries each edge,
+    // averaged over the edges around.
+    std::vector<cv::Mat> scores(candidates.size());
+    for (size_t c = 0; c < candidates.size(); ++c) {
+        cv::Mat landed, weighted;
+        cv::remap(distanceToEdges, landed, landingPoints(candidates[c]), cv::noArray(), cv::INTER_LINEAR, cv::BORDER_REPLICATE);
+        cv::GaussianBlur(landed.mul(edgeWeight), weighted, cv::Size(), sigma);
+        scores[c] = weighted / cv::max(edgeDensity, 1e-6);
+    }
+
+    // Weights: near edges exp(−(score − best) / sharpness), away from them
+    // the fallback alone; then smoothed, so that no line is torn.
+    constexpr float kNearEdges = 1e-3f; // edge density about 4σ from an edge
+    std::vector<cv::Mat> weights(candidates.size());
+    for (size_t c = 0; c < candidates.size(); ++c)
+        weights[c].create(from.size(), CV_32F);
+    for (int y = 0; y < H; ++y) {
+        const float *density = edgeDensity.ptr<float>(y);
+        for (int x = 0; x < W; ++x) {
+            float best = scores[0].ptr<float>(y)[x];
+            for (size_t c = 1; c < candidates.size(); ++c)
+                best = std::min(best, scores[c].ptr<float>(y)[x]);
+            for (size_t c = 0; c < candidates.size(); ++c) {
+                float &w = weights[c].ptr<float>(y)[x];
+                if (density[x] > kNearEdges)
+                    w = std::exp(-(scores[c].ptr<float>(y)[x] - best) / float(kFusionSharpness));
+                else
+                    w = c == fallback ? 1.0f : 0.0f;
+            }
+        }
+    }
+    cv::Mat fused(from.size(), CV_32FC2, cv::Scalar::all(0)), total(from.size(), CV_32F, cv::Scalar::all(0));
+    for (size_t c = 0; c < candidates.size(); ++c) {
+        cv::GaussianBlur(weights[c], weights[c], cv::Size(), sigma);
+        total += weights[c];
+        for (int y = 0; y < H; ++y) {
+            const float *w = weights[c].ptr<float>(y);
+            const cv::Vec2f *f = candidates[c].ptr<cv::Vec2f>(y);
+            cv::Vec2f *out = fused.ptr<cv::Vec2f>(y);
+            for (int x = 0; x < W; ++x)
+                out[x] += w[x] * f[x];
+        }
+    }
+    for (int y = 0; y < H; ++y) {
+        const float *t = total.ptr<float>(y);
+        cv::Vec2f *out = fused.ptr<cv::Vec2f>(y);
+        for (int x = 0; x < W; ++x)
+            out[x] /= std::max(t[x], 1e-12f);
+    }
+    return fused;
+}
 
 namespace {
 struct MotionText {
@@ -55,7 +157,8 @@ QString motionText(const MotionSettings &motion, DrawingMode mode)
     const double blur = motion.blur > 0 ? motion.blur : MotionAligner::defaultBlur(mode);
     QString text = motion.flow == MotionFlow::Blur ? MotionText::tr("flow on drawings blurred by %1 % of their size").arg(blur * 100, 0, 'g', 2)
                    : motion.flow == MotionFlow::DistanceField ? MotionText::tr("flow on distance to the lines")
-                                                              : MotionText::tr("none (drawings held)");
+                   : motion.flow == MotionFlow::Fused ? MotionText::tr("three flows fused region by region")
+                                                      : MotionText::tr("none (drawings held)");
     if (motion.flow != MotionFlow::Hold && mode == DrawingMode::Cel && motion.warpShare < 1.0)
         text = MotionText::tr("%1, blended %2 % with the cross-fade").arg(text).arg(std::lround((1.0 - motion.warpShare) * 100));
     if (motion.flow != MotionFlow::Hold && motion.arcs)
@@ -72,13 +175,14 @@ const char *motionFlowName(MotionFlow f)
     case MotionFlow::Blur: return "blur";
     case MotionFlow::DistanceField: return "distance";
     case MotionFlow::Hold: return "hold";
+    case MotionFlow::Fused: return "fused";
     }
     return "blur";
 }
 
 bool parseMotionFlow(const std::string &name, MotionFlow *out)
 {
-    for (MotionFlow f : {MotionFlow::Blur, MotionFlow::DistanceField, MotionFlow::Hold}) {
+    for (MotionFlow f : {MotionFlow::Blur, MotionFlow::DistanceField, MotionFlow::Hold, MotionFlow::Fused}) {
         if (name == motionFlowName(f)) {
             *out = f;
             return true;
@@ -95,6 +199,8 @@ MotionAligner::MotionAligner(DrawingMode mode, MotionSettings motion)
 {
     if (m_motion.blur <= 0)
         m_motion.blur = defaultBlur(m_mode);
+    if (m_motion.flow == MotionFlow::Fused && m_mode != DrawingMode::Scan)
+        m_motion.flow = MotionFlow::Blur; // the fusion scores line edges; a cel is edges everywhere
 }
 
 cv::Mat MotionAligner::flow(const cv::Mat &from, const cv::Mat &to) { return flowWith(*m_dis, from, to); }
@@ -105,6 +211,13 @@ cv::Mat MotionAligner::flowWith(cv::DISOpticalFlow &dis, const cv::Mat &from, co
     if (std::min(from.cols, from.rows) < 32 || m_motion.flow == MotionFlow::Hold)
         return cv::Mat(from.size(), CV_32FC2, cv::Scalar::all(0));
     cv::Mat f;
+    if (m_motion.flow == MotionFlow::Fused) {
+        std::vector<cv::Mat> candidates(3);
+        dis.calc(blurredGray(from, 0.01), blurredGray(to, 0.01), candidates[0]);
+        dis.calc(blurredGray(from, 0.02), blurredGray(to, 0.02), candidates[1]);
+        dis.calc(distanceField(from), distanceField(to), candidates[2]);
+        return fuseLineFlows(candidates, from, to, 0);
+    }
     if (m_motion.flow == MotionFlow::DistanceField)
         dis.calc(distanceField(from), distanceField(to), f);
     else
@@ -275,10 +388,11 @@ bool straightIsBetter(const std::vector<cv::Mat> &drawings, DrawingMode mode, co
 MotionSettings calibrateMotion(const std::vector<cv::Mat> &drawings, DrawingMode mode)
 {
     std::vector<MotionSettings> flows;
-    if (mode == DrawingMode::Scan)
-        flows = {{MotionFlow::Blur, 0.01}, {MotionFlow::Blur, 0.02}, {MotionFlow::DistanceField, 0}, {MotionFlow::Hold, 0}};
-    else
+    if (mode == DrawingMode::Scan) {
+        flows = {{MotionFlow::Fused, 0}, {MotionFlow::Blur, 0.01}, {MotionFlow::Blur, 0.02}, {MotionFlow::DistanceField, 0}, {MotionFlow::Hold, 0}};
+    } else {
         flows = {{MotionFlow::Blur, 0.005}, {MotionFlow::Blur, 0.01}, {MotionFlow::Hold, 0}};
+    }
     // Cels: every flow is also tried blended with the cross-fade. The flow is
     // measured once per candidate; the blends only re-weigh its warps.
     const std::vector<double> shares = mode == DrawingMode::Scan ? std::vector<double>{1.0} : std::vector<double>{1.0, 0.75, 0.5, 0.25};
@@ -388,14 +502,8 @@ cv::Mat arcDisplacement(const cv::Mat &toOther, const cv::Mat &toBefore, const c
     CV_Assert(toBefore.size() == toOther.size() && afterFromOther.size() == toOther.size());
     const int W = toOther.cols, H = toOther.rows;
     // w is the neighbour's flow where the pixel lands on the other drawing.
-    cv::Mat landing(toOther.size(), CV_32FC2), after;
-    for (int y = 0; y < H; ++y) {
-        const cv::Vec2f *f = toOther.ptr<cv::Vec2f>(y);
-        cv::Vec2f *m = landing.ptr<cv::Vec2f>(y);
-        for (int x = 0; x < W; ++x)
-            m[x] = cv::Vec2f(float(x) + f[x][0], float(y) + f[x][1]);
-    }
-    cv::remap(afterFromOther, after, landing, cv::noArray(), cv::INTER_LINEAR, cv::BORDER_REPLICATE);
+    cv::Mat after;
+    cv::remap(afterFromOther, after, landingPoints(toOther), cv::noArray(), cv::INTER_LINEAR, cv::BORDER_REPLICATE);
 
     const float towardBefore = float(0.5 * (t - 2 * t * t + t * t * t)), towardAfter = float(0.5 * (t * t * t - t * t));
     const float limit = float(0.5 * std::min(t, 1.0 - t)), straight = float(t);

@@ -41,6 +41,11 @@ enum class MotionFlow {
     Blur,          // the drawings' gray blurred by σ = blur × shorter side
     DistanceField, // line art: distance to the nearest line (follows strokes far)
     Hold,          // no motion: the drawings are not moved
+    // Line art: the flows on the drawings blurred by 1 % and 2 % and on the
+    // distance field, fused region by region (fuseLineFlows) by where each
+    // carries the lines: one flow is rarely right for a whole drawing (a
+    // wide blur finds a limb's large move and misses an eyelid's small one).
+    Fused,
 };
 const char *motionFlowName(MotionFlow f);
 bool parseMotionFlow(const std::string &name, MotionFlow *out);
@@ -78,6 +83,19 @@ struct MotionSettings {
 // All fields CV_32FC2 of one size; returns the displacement for
 // moveByFlow(image, d, 1.0).
 cv::Mat arcDisplacement(const cv::Mat &toOther, const cv::Mat &toBefore, const cv::Mat &afterFromOther, double t);
+
+// Line-art flows from `from` to `to` fused into one. Each candidate is
+// scored at every line edge of `from` (ink, gray < 0.99, next to paper) by
+// the distance from where it carries that edge to the nearest line edge of
+// `to`, averaged over the edges within σ = 0.5 % of the shorter side. The
+// candidates are weighed by exp(−(score − best score) / 1 px), the weights
+// smoothed over the same σ so that neighbouring pixels of a line move
+// alike (a hard switch between flows tears lines apart), and the flows
+// averaged by them. Away from the lines (no edge within about 4σ)
+// candidates[fallback] alone. Candidates: CV_32FC2 of the drawings' size;
+// drawings CV_32FC3 RGB [0,1]. Measured in docs/quality.md, "Flows fused
+// region by region".
+cv::Mat fuseLineFlows(const std::vector<cv::Mat> &candidates, const cv::Mat &from, const cv::Mat &to, size_t fallback = 0);
 
 // The motion in words, for the person who trained or generated: "flow on
 // drawings blurred by 1 % of their size", "none (drawings held)"...
@@ -169,10 +187,11 @@ private:
 // f_i+2; holds skipped, at most six spread over the cut) to the middle, and
 // the one closest to the real middle drawing wins — chamfer distance for
 // line art, squared error of the two warps' mean for cels. The default
-// (blur) is kept unless another is more than 5 % better, so a cut whose
-// triplets do not tell them apart keeps the default. Candidates: line art
-// blur 1 %, blur 2 %, distance field, hold; cels blur 0.5 %, 1 %, each with
-// a warp share of 1, ¾, ½ or ¼, and hold.
+// (the first candidate) is kept unless another is more than 5 % better, so
+// a cut whose triplets do not tell them apart keeps the default.
+// Candidates: line art the three flows fused (the default), blur 1 %,
+// blur 2 %, distance field, hold; cels blur 0.5 % (the default), 1 %, each
+// with a warp share of 1, ¾, ½ or ¼, and hold.
 // A moving pick then moves along arcs through the drawings around each
 // pair, unless moving straight is more than 5 % better on the cut's
 // triplets that have a drawing on each side (f_i−2 and f_i+4 around f_i,

@@ -634,13 +634,55 @@ private Q_SLOTS:
         auto ring = [](double cx) { return ringDrawing(cx); };
         const std::vector<cv::Mat> moving{ring(30), ring(40), ring(50), ring(60), ring(70)};
         QVERIFY(calibrateMotion(moving, DrawingMode::Scan).flow != MotionFlow::Hold);
-        const std::vector<cv::Mat> held{ring(30), ring(30), ring(60), ring(60), ring(90)};
+        const std::vector<cv::Mat> held{ring(30), ring(30), ring(50), ring(50), ring(70)};
         QCOMPARE(int(calibrateMotion(held, DrawingMode::Scan).flow), int(MotionFlow::Hold));
-        // Nothing to learn from (all drawings alike): the default.
+        // Nothing to learn from (all drawings alike): the default, for line
+        // art the fused flows, for cels the flow on a 0.5 % blur.
         const std::vector<cv::Mat> still{ring(30), ring(30), ring(30)};
-        const MotionSettings d = calibrateMotion(still, DrawingMode::Scan);
+        QCOMPARE(int(calibrateMotion(still, DrawingMode::Scan).flow), int(MotionFlow::Fused));
+        const MotionSettings d = calibrateMotion(still, DrawingMode::Cel);
         QCOMPARE(int(d.flow), int(MotionFlow::Blur));
-        QCOMPARE(d.blur, 0.01);
+        QCOMPARE(d.blur, 0.005);
+    }
+
+    // Two vertical lines 200 px apart, the left moving 6 px right and the
+    // right 6 px left; two candidate flows, one uniformly +6 px and one
+    // uniformly −6 px. At the left line the first carries its edges onto
+    // the moved line (score 0) and the second 12 px off (score 12): weights
+    // 1 and e^−12, so the fused flow there is +6 to within 12·e^−12 ≈ 7e−5,
+    // plus what the fallback's weight, alone from about 7 px (3.5σ, σ = 2 px)
+    // off the line, leaks in through the smoothing: a one-sided Gaussian
+    // tail of 2.3e−4 from each side, × 12 px, about 0.006. At the right line
+    // the reverse. Halfway between, 50σ from any edge, the fallback alone.
+    void fusedFlowTakesWhatLandsOnTheLines()
+    {
+        const int size = 400;
+        auto drawing = [&](int leftX, int rightX) {
+            cv::Mat m(size, size, CV_32FC3, cv::Scalar::all(1.0));
+            cv::rectangle(m, cv::Rect(leftX, 50, 2, 300), cv::Scalar::all(0.0), cv::FILLED);
+            cv::rectangle(m, cv::Rect(rightX, 50, 2, 300), cv::Scalar::all(0.0), cv::FILLED);
+            return m;
+        };
+        const cv::Mat from = drawing(100, 300), to = drawing(106, 294);
+        const std::vector<cv::Mat> candidates{cv::Mat(size, size, CV_32FC2, cv::Scalar(6.0f, 0.0f)),
+                                              cv::Mat(size, size, CV_32FC2, cv::Scalar(-6.0f, 0.0f))};
+        for (size_t fallback : {size_t(0), size_t(1)}) {
+            const cv::Mat fused = fuseLineFlows(candidates, from, to, fallback);
+            QCOMPARE(fused.type(), CV_32FC2);
+            for (int y : {60, 200, 340}) {
+                for (int x : {100, 101}) {
+                    QVERIFY(std::abs(fused.at<cv::Vec2f>(y, x)[0] - 6.0f) < 0.02f);
+                    QVERIFY(std::abs(fused.at<cv::Vec2f>(y, x + 200)[0] + 6.0f) < 0.02f);
+                    QVERIFY(std::abs(fused.at<cv::Vec2f>(y, x)[1]) < 1e-6f);
+                }
+                const float far = fused.at<cv::Vec2f>(y, 200)[0];
+                QCOMPARE(far, fallback == 0 ? 6.0f : -6.0f);
+            }
+        }
+        // Nothing to score by (a blank drawing): the fallback as it is.
+        const cv::Mat blank(size, size, CV_32FC3, cv::Scalar::all(1.0));
+        const cv::Mat same = fuseLineFlows(candidates, blank, to, 1);
+        QCOMPARE(cv::norm(same, candidates[1], cv::NORM_INF), 0.0);
     }
 
     // arcDisplacement against values worked out by hand, each pixel of a
@@ -840,7 +882,7 @@ private Q_SLOTS:
         const std::vector<cv::Mat> moving{ring(240), ring(320), ring(400), ring(480), ring(560)};
         QVERIFY(calibrateMotion(moving, DrawingMode::Scan).flow != MotionFlow::Hold);
         QVERIFY(calibrateMotion(moving, DrawingMode::Cel).flow != MotionFlow::Hold);
-        const std::vector<cv::Mat> held{ring(240), ring(240), ring(480), ring(480), ring(720)};
+        const std::vector<cv::Mat> held{ring(240), ring(240), ring(360), ring(360), ring(480)};
         QCOMPARE(int(calibrateMotion(held, DrawingMode::Scan).flow), int(MotionFlow::Hold));
         QCOMPARE(int(calibrateMotion(held, DrawingMode::Cel).flow), int(MotionFlow::Hold));
     }
