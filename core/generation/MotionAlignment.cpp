@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <functional>
 #include <map>
 #include <vector>
@@ -40,6 +41,36 @@ cv::Mat distanceField(const cv::Mat &rgb)
     const double reach = std::max(4.0, 0.08 * std::min(rgb.cols, rgb.rows));
     distance.convertTo(out, CV_8U, -255.0 / reach, 255.0);
     return out;
+}
+
+// A drawing known by its contents: a 64-bit hash of its size, type and
+// bytes (a multiply-xorshift over 8-byte words; about 2 ms for a 1280×800
+// RGB float drawing, against 0.1 s for one flow). Drawings that hash alike
+// are taken for the same; for drawings that differ that happens once in
+// about 2^64.
+uint64_t drawingKey(const cv::Mat &m)
+{
+    constexpr uint64_t kMultiplier = 0x9E3779B97F4A7C15ull;
+    uint64_t h = (uint64_t(uint32_t(m.rows)) << 32 | uint32_t(m.cols)) ^ (uint64_t(m.type()) << 56);
+    auto mix = [&](uint64_t word) {
+        h = (h ^ word) * kMultiplier;
+        h ^= h >> 29;
+    };
+    mix(0);
+    const size_t rowBytes = size_t(m.cols) * m.elemSize();
+    for (int y = 0; y < m.rows; ++y) {
+        const uchar *row = m.ptr(y);
+        size_t i = 0;
+        for (; i + 8 <= rowBytes; i += 8) {
+            uint64_t word;
+            std::memcpy(&word, row + i, 8);
+            mix(word);
+        }
+        uint64_t tail = 0;
+        std::memcpy(&tail, row + i, rowBytes - i);
+        mix(tail ^ (uint64_t(y) << 8));
+    }
+    return h;
 }
 
 // Where each pixel p lands, p + flow(p), as a map for cv::remap.
@@ -527,18 +558,49 @@ cv::Mat arcDisplacement(const cv::Mat &toOther, const cv::Mat &toBefore, const c
     return out;
 }
 
+cv::Mat MotionAligner::knownFlow(uint64_t from, uint64_t to) const
+{
+    for (const KnownFlow &known : m_lastArcFlows)
+        if (known.from == from && known.to == to)
+            return known.flow;
+    return cv::Mat();
+}
+
 MotionAligner::ArcFlows MotionAligner::arcFlows(const cv::Mat &first, const cv::Mat &second, const DrawingsAround &around,
                                                 bool needBackward)
 {
+    const uint64_t firstKey = drawingKey(first), secondKey = drawingKey(second);
+    const uint64_t beforeKey = drawingKey(around.before), afterKey = drawingKey(around.after);
+    struct Needed {
+        const cv::Mat &from, &to;
+        uint64_t fromKey, toKey;
+        cv::Mat *out;
+    };
     ArcFlows flows;
-    forwardAndBackward([&](cv::DISOpticalFlow &dis) { flows.forward = flowWith(dis, first, second); },
-                       [&](cv::DISOpticalFlow &dis) { flows.firstToBefore = flowWith(dis, first, around.before); });
-    if (!needBackward) {
-        flows.secondToAfter = flowWith(*m_dis, second, around.after);
-        return flows;
+    std::vector<Needed> needed = {{first, second, firstKey, secondKey, &flows.forward},
+                                  {first, around.before, firstKey, beforeKey, &flows.firstToBefore},
+                                  {second, around.after, secondKey, afterKey, &flows.secondToAfter}};
+    if (needBackward)
+        needed.push_back({second, first, secondKey, firstKey, &flows.backward});
+    std::vector<const Needed *> missing;
+    for (const Needed &n : needed) {
+        *n.out = knownFlow(n.fromKey, n.toKey);
+        if (n.out->empty())
+            missing.push_back(&n);
     }
-    forwardAndBackward([&](cv::DISOpticalFlow &dis) { flows.secondToAfter = flowWith(dis, second, around.after); },
-                       [&](cv::DISOpticalFlow &dis) { flows.backward = flowWith(dis, second, first); });
+    for (size_t k = 0; k < missing.size(); k += 2) {
+        const Needed &a = *missing[k];
+        if (k + 1 == missing.size()) {
+            *a.out = flowWith(*m_dis, a.from, a.to);
+            break;
+        }
+        const Needed &b = *missing[k + 1];
+        forwardAndBackward([&](cv::DISOpticalFlow &dis) { *a.out = flowWith(dis, a.from, a.to); },
+                           [&](cv::DISOpticalFlow &dis) { *b.out = flowWith(dis, b.from, b.to); });
+    }
+    m_lastArcFlows.clear();
+    for (const Needed &n : needed)
+        m_lastArcFlows.push_back({n.fromKey, n.toKey, *n.out});
     return flows;
 }
 

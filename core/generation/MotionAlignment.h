@@ -30,6 +30,7 @@
 #include <opencv2/core.hpp>
 #include <opencv2/video/tracking.hpp>
 
+#include <cstdint>
 #include <functional>
 #include <string>
 #include <vector>
@@ -160,6 +161,9 @@ private:
     AlignedPair celsAlong(const cv::Mat &first, const cv::Mat &second, double fraction,
                           const std::function<cv::Mat(size_t, cv::Mat *)> &move) const;
     // Arcs: the four flows of a pair and its neighbours, two at a time.
+    // Pairs taken in order share two: this pair's second → after and
+    // second → first are the next pair's first → second and first →
+    // before, so the last pair's flows are remembered (m_lastArcFlows).
     struct ArcFlows {
         cv::Mat forward, backward; // first → second, second → first
         cv::Mat firstToBefore, secondToAfter;
@@ -176,8 +180,18 @@ private:
     void forwardAndBackward(const std::function<void(cv::DISOpticalFlow &)> &forwardWork,
                             const std::function<void(cv::DISOpticalFlow &)> &backwardWork);
 
+    // A flow between two drawings known by their contents (drawingKey), so
+    // that a drawing freed and another made at its address is never taken
+    // for it.
+    struct KnownFlow {
+        uint64_t from = 0, to = 0;
+        cv::Mat flow;
+    };
+    cv::Mat knownFlow(uint64_t from, uint64_t to) const;
+
     DrawingMode m_mode;
     MotionSettings m_motion;
+    std::vector<KnownFlow> m_lastArcFlows; // the last arcFlows' (the settings never change)
     cv::Ptr<cv::DISOpticalFlow> m_dis;         // forward flows (and flow())
     cv::Ptr<cv::DISOpticalFlow> m_disBackward; // backward flows beside the forward ones; made when first needed
 };

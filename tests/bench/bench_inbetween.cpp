@@ -889,42 +889,59 @@ GenResult measureGeneration(const Options &o, const std::string &label, double w
 // and in SPEC.md §5's order (1/4 and 3/4 from the generated 1/2, the base
 // class's inbetweens()), with the threads configured; and from the pair
 // again on one thread (OpenCV's and runSideBySide's), where the two
-// directions' flows cannot run side by side; and from the pair along arcs
-// through the drawings around it (MotionSettings::arcs: two flows more).
-// The four alternate, so that drift in the machine's speed reaches all
-// alike.
+// directions' flows cannot run side by side; and along arcs through the
+// drawings around the pair (MotionSettings::arcs): alone, all four flows
+// measured (a pair sharing no drawing with it went just before), and in
+// order, right after the pair before it, whose flows from its second
+// drawing are two of the four; for line art the same with each flow
+// three fused (MotionFlow::Fused, calibration's default for line art).
+// They alternate, so that drift in the machine's speed reaches all alike.
+// `drawings`: six consecutive; the pair is drawings 1 and 2.
 struct MotionPairTimes {
     double fromPair = 0;
     double specOrder = 0;
     double fromPairOneThread = 0;
-    double alongArcs = 0;
+    double alongArcs = 0, alongArcsInOrder = 0;
+    double fusedAlongArcs = 0, fusedAlongArcsInOrder = 0; // line art only; 0 for cels
 };
-MotionPairTimes measureMotionPair(DrawingMode mode, const cv::Mat &a, const cv::Mat &b, const DrawingsAround &around, int repeats)
+MotionPairTimes measureMotionPair(DrawingMode mode, const std::vector<cv::Mat> &drawings, int repeats)
 {
+    const cv::Mat &a = drawings.at(1), &b = drawings.at(2);
     MotionInterpolator motion(mode, MotionSettings{});
     MotionSettings withArcs;
     withArcs.arcs = true;
-    MotionInterpolator motionAlongArcs(mode, withArcs);
+    MotionSettings fused = withArcs;
+    fused.flow = MotionFlow::Fused;
+    MotionInterpolator motionAlongArcs(mode, withArcs), fusedAlongArcs(mode, fused);
     MotionPairTimes best;
     auto timed = [](auto &&run) {
         const auto t0 = Clock::now();
         const std::vector<cv::Mat> out = run();
         return out.size() == 3 ? secondsSince(t0) : 0.0;
     };
+    auto keepBest = [](double &kept, double seconds, int r) { kept = r == 0 ? seconds : std::min(kept, seconds); };
+    // Drawings 3 → 4 share none of 1 → 2's flows; 2 → 3 follows 1 → 2.
+    auto alongArcs = [&](MotionInterpolator &m, int first) {
+        return timed([&] { return m.inbetweens(drawings.at(size_t(first)), drawings.at(size_t(first + 1)), 4,
+                                               DrawingsAround{drawings.at(size_t(first - 1)), drawings.at(size_t(first + 2))}); });
+    };
     for (int r = 0; r < repeats; ++r) {
-        const double direct = timed([&] { return motion.inbetweens(a, b, 4); });
-        const double ordered = timed([&] { return motion.Interpolator::inbetweens(a, b, 4); });
+        keepBest(best.fromPair, timed([&] { return motion.inbetweens(a, b, 4); }), r);
+        keepBest(best.specOrder, timed([&] { return motion.Interpolator::inbetweens(a, b, 4); }), r);
         const int threads = cv::getNumThreads(), sideBySide = sideBySideThreads();
         cv::setNumThreads(1);
         setSideBySideThreads(1);
-        const double single = timed([&] { return motion.inbetweens(a, b, 4); });
+        keepBest(best.fromPairOneThread, timed([&] { return motion.inbetweens(a, b, 4); }), r);
         cv::setNumThreads(threads);
         setSideBySideThreads(sideBySide);
-        best.fromPair = r == 0 ? direct : std::min(best.fromPair, direct);
-        best.specOrder = r == 0 ? ordered : std::min(best.specOrder, ordered);
-        best.fromPairOneThread = r == 0 ? single : std::min(best.fromPairOneThread, single);
-        const double arcs = timed([&] { return motionAlongArcs.inbetweens(a, b, 4, around); });
-        best.alongArcs = r == 0 ? arcs : std::min(best.alongArcs, arcs);
+        for (bool fusedFlows : {false, true}) {
+            if (fusedFlows && mode != DrawingMode::Scan)
+                break; // cels are never fused
+            MotionInterpolator &m = fusedFlows ? fusedAlongArcs : motionAlongArcs;
+            alongArcs(m, 3);
+            keepBest(fusedFlows ? best.fusedAlongArcs : best.alongArcs, alongArcs(m, 1), r);
+            keepBest(fusedFlows ? best.fusedAlongArcsInOrder : best.alongArcsInOrder, alongArcs(m, 2), r);
+        }
     }
     return best;
 }
@@ -1409,24 +1426,32 @@ int main(int argc, char **argv)
     if (want("motion")) {
         const cv::Size frame = o.quick ? cv::Size(877, 620) : cv::Size(1754, 1240);
         const int repeats = o.repeats > 0 ? o.repeats : (o.quick ? 1 : 5);
-        // Four consecutive drawings: the pair is the middle two.
-        const std::vector<cv::Mat> drawings = renderFrames(randomScene(7), 4, frame);
-        const DrawingsAround around{drawings[0], drawings[3]};
+        // Six consecutive drawings: the pair is the second and third.
+        const std::vector<cv::Mat> drawings = renderFrames(randomScene(7), 6, frame);
         std::printf("\n== 7. Motion alone at x4 (MotionInterpolator, one pair of %dx%d synthetic drawings, best of %d, %d threads) ==\n",
                     frame.width, frame.height, repeats, cv::getNumThreads());
-        std::printf("   %-5s %16s %16s %9s %18s %15s\n", "mode", "from the pair s", "SPEC 5 order s", "speed-up", "pair, 1 thread s",
-                    "along arcs s");
+        std::printf("   %-5s %15s %15s %9s %16s %12s %12s %12s %12s\n", "mode", "from the pair s", "SPEC 5 order s", "speed-up",
+                    "pair, 1 thread s", "arcs s", "in order s", "fused s", "in order s");
         QJsonArray motionJson;
         for (DrawingMode mode : {DrawingMode::Scan, DrawingMode::Cel}) {
             const char *name = mode == DrawingMode::Scan ? "scan" : "cel";
-            const MotionPairTimes times = measureMotionPair(mode, drawings[1], drawings[2], around, repeats);
+            const MotionPairTimes times = measureMotionPair(mode, drawings, repeats);
             const double direct = times.fromPair, bisected = times.specOrder;
             checkFigure(std::string("motion alone ") + name + " from the pair seconds", direct);
             checkFigure(std::string("motion alone ") + name + " SPEC order seconds", bisected);
             checkFigure(std::string("motion alone ") + name + " from the pair, one thread seconds", times.fromPairOneThread);
             checkFigure(std::string("motion alone ") + name + " along arcs seconds", times.alongArcs);
-            std::printf("   %-5s %16.3f %16.3f %8.2fx %18.3f %15.3f\n", name, direct, bisected, direct > 0 ? bisected / direct : 0.0,
-                        times.fromPairOneThread, times.alongArcs);
+            checkFigure(std::string("motion alone ") + name + " along arcs in order seconds", times.alongArcsInOrder);
+            char fusedColumns[2][32] = {"-", "-"}; // cels are never fused
+            if (mode == DrawingMode::Scan) {
+                checkFigure(std::string("motion alone ") + name + " fused along arcs seconds", times.fusedAlongArcs);
+                checkFigure(std::string("motion alone ") + name + " fused along arcs in order seconds", times.fusedAlongArcsInOrder);
+                std::snprintf(fusedColumns[0], sizeof fusedColumns[0], "%.3f", times.fusedAlongArcs);
+                std::snprintf(fusedColumns[1], sizeof fusedColumns[1], "%.3f", times.fusedAlongArcsInOrder);
+            }
+            std::printf("   %-5s %15.3f %15.3f %8.2fx %16.3f %12.3f %12.3f %12s %12s\n", name, direct, bisected,
+                        direct > 0 ? bisected / direct : 0.0, times.fromPairOneThread, times.alongArcs, times.alongArcsInOrder,
+                        fusedColumns[0], fusedColumns[1]);
             QJsonObject j;
             j[qs("mode")] = qs(name);
             j[qs("width")] = frame.width;
@@ -1435,6 +1460,11 @@ int main(int argc, char **argv)
             j[qs("seconds_spec_order")] = bisected;
             j[qs("seconds_from_pair_one_thread")] = times.fromPairOneThread;
             j[qs("seconds_along_arcs")] = times.alongArcs;
+            j[qs("seconds_along_arcs_in_order")] = times.alongArcsInOrder;
+            if (mode == DrawingMode::Scan) {
+                j[qs("seconds_fused_along_arcs")] = times.fusedAlongArcs;
+                j[qs("seconds_fused_along_arcs_in_order")] = times.fusedAlongArcsInOrder;
+            }
             j[qs("opencv_threads")] = cv::getNumThreads();
             motionJson.append(j);
         }
