@@ -73,15 +73,16 @@ uint64_t drawingKey(const cv::Mat &m)
     return h;
 }
 
-// Where each pixel p lands, p + flow(p), as a map for cv::remap.
-cv::Mat landingPoints(const cv::Mat &flow)
+// Where each pixel p lands, p + scale × flow(p), as a map for cv::remap
+// (scale −fraction: where a backward warp reads from).
+cv::Mat landingPoints(const cv::Mat &flow, float scale = 1.0f)
 {
     cv::Mat landing(flow.size(), CV_32FC2);
     for (int y = 0; y < flow.rows; ++y) {
         const cv::Vec2f *f = flow.ptr<cv::Vec2f>(y);
         cv::Vec2f *m = landing.ptr<cv::Vec2f>(y);
         for (int x = 0; x < flow.cols; ++x)
-            m[x] = cv::Vec2f(float(x) + f[x][0], float(y) + f[x][1]);
+            m[x] = cv::Vec2f(float(x) + scale * f[x][0], float(y) + scale * f[x][1]);
     }
     return landing;
 }
@@ -668,16 +669,9 @@ std::vector<cv::Mat> MotionAligner::inbetweensAt(const cv::Mat &first, const cv:
 cv::Mat warpByFlow(const cv::Mat &image, const cv::Mat &flow, double fraction)
 {
     CV_Assert(flow.type() == CV_32FC2 && flow.size() == image.size());
-    cv::Mat map(flow.size(), CV_32FC2);
-    const float k = float(fraction);
-    for (int y = 0; y < flow.rows; ++y) {
-        const cv::Vec2f *f = flow.ptr<cv::Vec2f>(y);
-        cv::Vec2f *m = map.ptr<cv::Vec2f>(y);
-        for (int x = 0; x < flow.cols; ++x)
-            m[x] = cv::Vec2f(float(x) - k * f[x][0], float(y) - k * f[x][1]);
-    }
     cv::Mat out;
-    cv::remap(image, out, map, cv::noArray(), cv::INTER_LINEAR, cv::BORDER_CONSTANT, cv::Scalar::all(1.0));
+    cv::remap(image, out, landingPoints(flow, -float(fraction)), cv::noArray(), cv::INTER_LINEAR, cv::BORDER_CONSTANT,
+              cv::Scalar::all(1.0));
     return out;
 }
 
