@@ -106,24 +106,48 @@ cv::Mat lineEdges(const cv::Mat &rgb)
 // which the lab never saw, checked them (docs/quality.md).
 constexpr double kFusionReach = 0.005; // σ, share of the shorter side
 constexpr double kFusionSharpness = 1.0; // px of score per factor e of weight
-} // namespace
 
-cv::Mat fuseLineFlows(const std::vector<cv::Mat> &candidates, const cv::Mat &from, const cv::Mat &to, size_t fallback)
+// A drawing's line edges as the fusion scores by them: as the drawing a
+// flow starts from, the edges and their density over the fusion's σ; as
+// the one it ends on, the distance to its nearest edge.
+struct LineEdgeMaps {
+    bool any = false;  // the drawing has line edges at all
+    cv::Mat edges;     // CV_8U, 255 on an edge
+    cv::Mat density;   // CV_32F, edges (as 0 or 1) blurred by σ
+    cv::Mat distance;  // CV_32F, px to the nearest edge
+};
+
+double fusionSigma(cv::Size size) { return std::max(1.0, kFusionReach * std::min(size.width, size.height)); }
+
+LineEdgeMaps lineEdgeMaps(const cv::Mat &rgb)
+{
+    LineEdgeMaps maps;
+    maps.edges = lineEdges(rgb);
+    maps.any = cv::countNonZero(maps.edges) > 0;
+    if (!maps.any)
+        return maps;
+    cv::Mat notEdge, weight;
+    cv::compare(maps.edges, 0, notEdge, cv::CMP_EQ);
+    cv::distanceTransform(notEdge, maps.distance, cv::DIST_L2, 5);
+    maps.edges.convertTo(weight, CV_32F, 1.0 / 255.0);
+    cv::GaussianBlur(weight, maps.density, cv::Size(), fusionSigma(rgb.size()));
+    return maps;
+}
+
+cv::Mat fuseByLineEdges(const std::vector<cv::Mat> &candidates, const LineEdgeMaps &from, const LineEdgeMaps &to, size_t fallback)
 {
     CV_Assert(!candidates.empty() && fallback < candidates.size());
+    const cv::Size size = candidates.front().size();
     for (const cv::Mat &c : candidates)
-        CV_Assert(c.type() == CV_32FC2 && c.size() == from.size());
-    const cv::Mat fromEdges = lineEdges(from), toEdges = lineEdges(to);
-    if (cv::countNonZero(fromEdges) == 0 || cv::countNonZero(toEdges) == 0)
+        CV_Assert(c.type() == CV_32FC2 && c.size() == size);
+    if (!from.any || !to.any)
         return candidates[fallback].clone(); // nothing to score by
-    const int W = from.cols, H = from.rows;
-    const double sigma = std::max(1.0, kFusionReach * std::min(W, H));
-
-    cv::Mat notEdge, distanceToEdges, edgeWeight, edgeDensity;
-    cv::compare(toEdges, 0, notEdge, cv::CMP_EQ);
-    cv::distanceTransform(notEdge, distanceToEdges, cv::DIST_L2, 5);
-    fromEdges.convertTo(edgeWeight, CV_32F, 1.0 / 255.0);
-    cv::GaussianBlur(edgeWeight, edgeDensity, cv::Size(), sigma);
+    CV_Assert(from.edges.size() == size && to.edges.size() == size);
+    const int W = size.width, H = size.height;
+    const double sigma = fusionSigma(size);
+    const cv::Mat &distanceToEdges = to.distance, &edgeDensity = from.density;
+    cv::Mat edgeWeight;
+    from.edges.convertTo(edgeWeight, CV_32F, 1.0 / 255.0);
 
     // Each candidate's score: the distance where it carries each edge,
     // averaged over the edges around.
@@ -140,7 +164,7 @@ cv::Mat fuseLineFlows(const std::vector<cv::Mat> &candidates, const cv::Mat &fro
     constexpr float kNearEdges = 1e-3f; // edge density about 4σ from an edge
     std::vector<cv::Mat> weights(candidates.size());
     for (size_t c = 0; c < candidates.size(); ++c)
-        weights[c].create(from.size(), CV_32F);
+        weights[c].create(size, CV_32F);
     for (int y = 0; y < H; ++y) {
         const float *density = edgeDensity.ptr<float>(y);
         for (int x = 0; x < W; ++x) {
@@ -156,7 +180,7 @@ cv::Mat fuseLineFlows(const std::vector<cv::Mat> &candidates, const cv::Mat &fro
             }
         }
     }
-    cv::Mat fused(from.size(), CV_32FC2, cv::Scalar::all(0)), total(from.size(), CV_32F, cv::Scalar::all(0));
+    cv::Mat fused(size, CV_32FC2, cv::Scalar::all(0)), total(size, CV_32F, cv::Scalar::all(0));
     for (size_t c = 0; c < candidates.size(); ++c) {
         cv::GaussianBlur(weights[c], weights[c], cv::Size(), sigma);
         total += weights[c];
@@ -175,6 +199,13 @@ cv::Mat fuseLineFlows(const std::vector<cv::Mat> &candidates, const cv::Mat &fro
             out[x] /= std::max(t[x], 1e-12f);
     }
     return fused;
+}
+} // namespace
+
+cv::Mat fuseLineFlows(const std::vector<cv::Mat> &candidates, const cv::Mat &from, const cv::Mat &to, size_t fallback)
+{
+    CV_Assert(from.size() == to.size() && !candidates.empty() && candidates.front().size() == from.size());
+    return fuseByLineEdges(candidates, lineEdgeMaps(from), lineEdgeMaps(to), fallback);
 }
 
 namespace {
@@ -235,25 +266,92 @@ MotionAligner::MotionAligner(DrawingMode mode, MotionSettings motion)
         m_motion.flow = MotionFlow::Blur; // the fusion scores line edges; a cel is edges everywhere
 }
 
-cv::Mat MotionAligner::flow(const cv::Mat &from, const cv::Mat &to) { return flowWith(*m_dis, from, to); }
+struct MotionAligner::FlowInputs {
+    uint64_t key = 0; // drawingKey of the drawing
+    cv::Size size;
+    cv::Mat blurred;      // Blur: σ = blur; Fused: 1 %
+    cv::Mat blurredMore;  // Fused: 2 %
+    cv::Mat distance;     // DistanceField, Fused: distanceField()
+    LineEdgeMaps edges;   // Fused: what the fusion scores by
+};
 
-cv::Mat MotionAligner::flowWith(cv::DISOpticalFlow &dis, const cv::Mat &from, const cv::Mat &to) const
+MotionAligner::FlowInputs MotionAligner::makeInputs(const cv::Mat &drawing, uint64_t key) const
 {
-    CV_Assert(from.size() == to.size());
-    if (std::min(from.cols, from.rows) < 32 || m_motion.flow == MotionFlow::Hold)
-        return cv::Mat(from.size(), CV_32FC2, cv::Scalar::all(0));
+    FlowInputs in;
+    in.key = key;
+    in.size = drawing.size();
+    if (std::min(drawing.cols, drawing.rows) < 32)
+        return in; // too small to measure: flowWith returns no motion
+    switch (m_motion.flow) {
+    case MotionFlow::Hold:
+        break;
+    case MotionFlow::Fused:
+        in.blurred = blurredGray(drawing, 0.01);
+        in.blurredMore = blurredGray(drawing, 0.02);
+        in.distance = distanceField(drawing);
+        in.edges = lineEdgeMaps(drawing);
+        break;
+    case MotionFlow::DistanceField:
+        in.distance = distanceField(drawing);
+        break;
+    case MotionFlow::Blur:
+        in.blurred = blurredGray(drawing, m_motion.blur);
+        break;
+    }
+    return in;
+}
+
+std::vector<std::shared_ptr<const MotionAligner::FlowInputs>> MotionAligner::inputsOf(const std::vector<const cv::Mat *> &drawings)
+{
+    std::vector<uint64_t> keys;
+    for (const cv::Mat *d : drawings)
+        keys.push_back(drawingKey(*d));
+    auto kept = [&](uint64_t key, const std::vector<std::shared_ptr<const FlowInputs>> &among) -> std::shared_ptr<const FlowInputs> {
+        for (const auto &in : among)
+            if (in && in->key == key)
+                return in;
+        return nullptr;
+    };
+    std::vector<size_t> missing; // the first of `drawings` with each key not kept
+    for (size_t i = 0; i < drawings.size(); ++i) {
+        const bool listed = std::any_of(missing.begin(), missing.end(), [&](size_t j) { return keys[j] == keys[i]; });
+        if (!listed && !kept(keys[i], m_keptInputs))
+            missing.push_back(i);
+    }
+    std::vector<std::shared_ptr<const FlowInputs>> made(missing.size());
+    runSideBySide(missing.size(), sideBySideThreads(), [&](size_t k) {
+        made[k] = std::make_shared<const FlowInputs>(makeInputs(*drawings[missing[k]], keys[missing[k]]));
+    });
+    std::vector<std::shared_ptr<const FlowInputs>> out;
+    for (uint64_t key : keys) {
+        std::shared_ptr<const FlowInputs> in = kept(key, m_keptInputs);
+        out.push_back(in ? in : kept(key, made));
+    }
+    m_keptInputs = out;
+    return out;
+}
+
+cv::Mat MotionAligner::flow(const cv::Mat &from, const cv::Mat &to)
+{
+    const auto in = inputsOf({&from, &to});
+    return flowWith(*m_dis, *in[0], *in[1]);
+}
+
+cv::Mat MotionAligner::flowWith(cv::DISOpticalFlow &dis, const FlowInputs &from, const FlowInputs &to) const
+{
+    CV_Assert(from.size == to.size);
+    if (std::min(from.size.width, from.size.height) < 32 || m_motion.flow == MotionFlow::Hold)
+        return cv::Mat(from.size, CV_32FC2, cv::Scalar::all(0));
     cv::Mat f;
     if (m_motion.flow == MotionFlow::Fused) {
         std::vector<cv::Mat> candidates(3);
-        dis.calc(blurredGray(from, 0.01), blurredGray(to, 0.01), candidates[0]);
-        dis.calc(blurredGray(from, 0.02), blurredGray(to, 0.02), candidates[1]);
-        dis.calc(distanceField(from), distanceField(to), candidates[2]);
-        return fuseLineFlows(candidates, from, to, 0);
+        dis.calc(from.blurred, to.blurred, candidates[0]);
+        dis.calc(from.blurredMore, to.blurredMore, candidates[1]);
+        dis.calc(from.distance, to.distance, candidates[2]);
+        return fuseByLineEdges(candidates, from.edges, to.edges, 0);
     }
-    if (m_motion.flow == MotionFlow::DistanceField)
-        dis.calc(distanceField(from), distanceField(to), f);
-    else
-        dis.calc(blurredGray(from, m_motion.blur), blurredGray(to, m_motion.blur), f);
+    dis.calc(m_motion.flow == MotionFlow::DistanceField ? from.distance : from.blurred,
+             m_motion.flow == MotionFlow::DistanceField ? to.distance : to.blurred, f);
     return f;
 }
 
@@ -283,15 +381,17 @@ AlignedPair MotionAligner::alignTowardMiddle(const cv::Mat &first, const cv::Mat
         return celsToward(first, second, forward, backward, 0.5);
     }
     AlignedPair pair;
-    forwardAndBackward([&](cv::DISOpticalFlow &dis) { pair.first = moveLinesByFlow(first, flowWith(dis, first, second), 0.5); },
-                       [&](cv::DISOpticalFlow &dis) { pair.second = moveLinesByFlow(second, flowWith(dis, second, first), 0.5); });
+    const auto in = inputsOf({&first, &second});
+    forwardAndBackward([&](cv::DISOpticalFlow &dis) { pair.first = moveLinesByFlow(first, flowWith(dis, *in[0], *in[1]), 0.5); },
+                       [&](cv::DISOpticalFlow &dis) { pair.second = moveLinesByFlow(second, flowWith(dis, *in[1], *in[0]), 0.5); });
     return pair;
 }
 
 void MotionAligner::bothFlows(const cv::Mat &first, const cv::Mat &second, cv::Mat *forward, cv::Mat *backward)
 {
-    forwardAndBackward([&](cv::DISOpticalFlow &dis) { *forward = flowWith(dis, first, second); },
-                       [&](cv::DISOpticalFlow &dis) { *backward = flowWith(dis, second, first); });
+    const auto in = inputsOf({&first, &second});
+    forwardAndBackward([&](cv::DISOpticalFlow &dis) { *forward = flowWith(dis, *in[0], *in[1]); },
+                       [&](cv::DISOpticalFlow &dis) { *backward = flowWith(dis, *in[1], *in[0]); });
 }
 
 AlignedPair MotionAligner::celsToward(const cv::Mat &first, const cv::Mat &second, const cv::Mat &forward, const cv::Mat &backward,
@@ -589,15 +689,23 @@ MotionAligner::ArcFlows MotionAligner::arcFlows(const cv::Mat &first, const cv::
         if (n.out->empty())
             missing.push_back(&n);
     }
+    std::vector<const cv::Mat *> ends; // each missing flow's from and to
+    for (const Needed *n : missing) {
+        ends.push_back(&n->from);
+        ends.push_back(&n->to);
+    }
+    const auto in = ends.empty() ? std::vector<std::shared_ptr<const FlowInputs>>{} : inputsOf(ends);
     for (size_t k = 0; k < missing.size(); k += 2) {
-        const Needed &a = *missing[k];
+        const FlowInputs &aFrom = *in[2 * k], &aTo = *in[2 * k + 1];
+        cv::Mat *aOut = missing[k]->out;
         if (k + 1 == missing.size()) {
-            *a.out = flowWith(*m_dis, a.from, a.to);
+            *aOut = flowWith(*m_dis, aFrom, aTo);
             break;
         }
-        const Needed &b = *missing[k + 1];
-        forwardAndBackward([&](cv::DISOpticalFlow &dis) { *a.out = flowWith(dis, a.from, a.to); },
-                           [&](cv::DISOpticalFlow &dis) { *b.out = flowWith(dis, b.from, b.to); });
+        const FlowInputs &bFrom = *in[2 * k + 2], &bTo = *in[2 * k + 3];
+        cv::Mat *bOut = missing[k + 1]->out;
+        forwardAndBackward([&](cv::DISOpticalFlow &dis) { *aOut = flowWith(dis, aFrom, aTo); },
+                           [&](cv::DISOpticalFlow &dis) { *bOut = flowWith(dis, bFrom, bTo); });
     }
     m_lastArcFlows.clear();
     for (const Needed &n : needed)
@@ -638,14 +746,15 @@ std::vector<cv::Mat> MotionAligner::inbetweensAt(const cv::Mat &first, const cv:
     if (m_mode == DrawingMode::Scan) {
         // The first drawing's frames and the second's, each from its own
         // flow; the backward flow is measured only if some frame needs it.
+        const auto in = inputsOf({&first, &second});
         auto firstFrames = [&](cv::DISOpticalFlow &dis) {
-            const cv::Mat forward = flowWith(dis, first, second);
+            const cv::Mat forward = flowWith(dis, *in[0], *in[1]);
             for (size_t k = 0; k < fractions.size(); ++k)
                 if (fractions[k] <= 0.5)
                     out[k] = moveLinesByFlow(first, forward, fractions[k]);
         };
         auto secondFrames = [&](cv::DISOpticalFlow &dis) {
-            const cv::Mat backward = flowWith(dis, second, first);
+            const cv::Mat backward = flowWith(dis, *in[1], *in[0]);
             for (size_t k = 0; k < fractions.size(); ++k)
                 if (fractions[k] > 0.5)
                     out[k] = moveLinesByFlow(second, backward, 1.0 - fractions[k]);

@@ -32,6 +32,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -173,7 +174,20 @@ private:
                                              const DrawingsAround &around);
     void bothFlows(const cv::Mat &first, const cv::Mat &second, cv::Mat *forward, cv::Mat *backward);
 
-    cv::Mat flowWith(cv::DISOpticalFlow &dis, const cv::Mat &from, const cv::Mat &to) const;
+    // What a drawing's flows are measured on for these settings (its
+    // blurred gray, distance field, line edges), made once per drawing:
+    // each drawing of a cut takes part in up to four flows, and at
+    // 3200×2000 making its inputs took about as long as measuring a flow.
+    struct FlowInputs;
+    FlowInputs makeInputs(const cv::Mat &drawing, uint64_t key) const;
+    // The inputs of each of `drawings` (in their order), made side by side
+    // where they are not kept from the call before; afterwards only these
+    // are kept, so pairs taken in order make each drawing's once and no
+    // more than four drawings' are held. Known by drawingKey, as the flows.
+    std::vector<std::shared_ptr<const FlowInputs>> inputsOf(const std::vector<const cv::Mat *> &drawings);
+    // Reads only `from` and `to` and writes only `dis`: safe to run beside
+    // another call with another DIS object.
+    cv::Mat flowWith(cv::DISOpticalFlow &dis, const FlowInputs &from, const FlowInputs &to) const;
     // Runs the two side by side (runSideBySide) within the compute-thread
     // budget, the first with m_dis, the second with m_disBackward; on one
     // thread both in turn with m_dis.
@@ -192,6 +206,7 @@ private:
     DrawingMode m_mode;
     MotionSettings m_motion;
     std::vector<KnownFlow> m_lastArcFlows; // the last arcFlows' (the settings never change)
+    std::vector<std::shared_ptr<const FlowInputs>> m_keptInputs; // the last inputsOf's
     cv::Ptr<cv::DISOpticalFlow> m_dis;         // forward flows (and flow())
     cv::Ptr<cv::DISOpticalFlow> m_disBackward; // backward flows beside the forward ones; made when first needed
 };

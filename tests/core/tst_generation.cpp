@@ -872,11 +872,12 @@ private Q_SLOTS:
         }
     }
 
-    // Along arcs, pairs taken in order reuse the flows the pair before
-    // measured (its second → after and second → first); the frames must be
-    // those of an aligner that measured everything afresh, and a drawing
+    // Pairs taken in order reuse what the pair before made: along arcs its
+    // flows second → after and second → first, and always the drawings'
+    // flow inputs (blurs, distance field, line edges). The frames must be
+    // those of an aligner that made everything afresh, and a drawing
     // changed in place must not be taken for the one it was.
-    void arcFlowsOfThePairBeforeAreReusedRightly()
+    void flowsAndInputsOfThePairBeforeAreReusedRightly()
     {
         auto figure = [](int cx, int cy) {
             cv::Mat m(120, 160, CV_32FC3, cv::Scalar::all(1.0));
@@ -886,26 +887,31 @@ private Q_SLOTS:
         };
         std::vector<cv::Mat> cut{figure(40, 40), figure(52, 44), figure(66, 50), figure(82, 52), figure(100, 50), figure(116, 46)};
         for (DrawingMode mode : {DrawingMode::Scan, DrawingMode::Cel}) {
-            for (MotionFlow flow : {MotionFlow::Blur, MotionFlow::Fused}) {
-                MotionSettings motion{flow, 0.01};
-                motion.arcs = true;
-                MotionAligner inOrder(mode, motion);
-                for (int first : {1, 2}) {
-                    const std::vector<cv::Mat> reused =
-                        inOrder.inbetweensAt(cut[size_t(first)], cut[size_t(first + 1)], {0.25, 0.5, 0.75}, drawingsAround(cut, first, first + 1));
-                    const std::vector<cv::Mat> afresh = MotionAligner(mode, motion).inbetweensAt(
-                        cut[size_t(first)], cut[size_t(first + 1)], {0.25, 0.5, 0.75}, drawingsAround(cut, first, first + 1));
-                    QCOMPARE(reused.size(), size_t(3));
-                    for (size_t k = 0; k < reused.size(); ++k)
-                        QCOMPARE(cv::norm(reused[k], afresh[k], cv::NORM_INF), 0.0);
+            for (MotionFlow flow : {MotionFlow::Blur, MotionFlow::DistanceField, MotionFlow::Fused}) {
+                for (bool arcs : {true, false}) {
+                    MotionSettings motion{flow, 0.01};
+                    motion.arcs = arcs;
+                    MotionAligner inOrder(mode, motion);
+                    for (int first : {1, 2}) {
+                        const std::vector<cv::Mat> reused = inOrder.inbetweensAt(cut[size_t(first)], cut[size_t(first + 1)], {0.25, 0.5, 0.75},
+                                                                                 drawingsAround(cut, first, first + 1));
+                        const std::vector<cv::Mat> afresh = MotionAligner(mode, motion).inbetweensAt(
+                            cut[size_t(first)], cut[size_t(first + 1)], {0.25, 0.5, 0.75}, drawingsAround(cut, first, first + 1));
+                        QCOMPARE(reused.size(), size_t(3));
+                        for (size_t k = 0; k < reused.size(); ++k)
+                            QCOMPARE(cv::norm(reused[k], afresh[k], cv::NORM_INF), 0.0);
+                    }
+                    // The third drawing redrawn in place, at the same address:
+                    // the next pair must see the new one.
+                    figure(70, 62).copyTo(cut[3]);
+                    const std::vector<cv::Mat> redrawn = inOrder.inbetweensAt(cut[3], cut[4], {0.5}, drawingsAround(cut, 3, 4));
+                    const std::vector<cv::Mat> afresh = MotionAligner(mode, motion).inbetweensAt(cut[3], cut[4], {0.5}, drawingsAround(cut, 3, 4));
+                    QCOMPARE(cv::norm(redrawn.front(), afresh.front(), cv::NORM_INF), 0.0);
+                    // And the same aligner's flow() between drawings of the
+                    // pairs before is the flow measured afresh.
+                    QCOMPARE(cv::norm(inOrder.flow(cut[3], cut[2]), MotionAligner(mode, motion).flow(cut[3], cut[2]), cv::NORM_INF), 0.0);
+                    figure(82, 52).copyTo(cut[3]);
                 }
-                // The third drawing redrawn in place, at the same address:
-                // the next pair must see the new one.
-                figure(70, 62).copyTo(cut[3]);
-                const std::vector<cv::Mat> redrawn = inOrder.inbetweensAt(cut[3], cut[4], {0.5}, drawingsAround(cut, 3, 4));
-                const std::vector<cv::Mat> afresh = MotionAligner(mode, motion).inbetweensAt(cut[3], cut[4], {0.5}, drawingsAround(cut, 3, 4));
-                QCOMPARE(cv::norm(redrawn.front(), afresh.front(), cv::NORM_INF), 0.0);
-                figure(82, 52).copyTo(cut[3]);
             }
         }
     }
