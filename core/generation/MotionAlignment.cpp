@@ -12,7 +12,9 @@
 #include <cmath>
 #include <cstring>
 #include <functional>
+#include <iterator>
 #include <map>
+#include <tuple>
 #include <vector>
 
 namespace ib {
@@ -43,35 +45,6 @@ cv::Mat distanceField(const cv::Mat &rgb)
     return out;
 }
 
-// A drawing known by its contents: a 64-bit hash of its size, type and
-// bytes (a multiply-xorshift over 8-byte words; about 2 ms for a 1280×800
-// RGB float drawing, against 0.1 s for one flow). Drawings that hash alike
-// are taken for the same; for drawings that differ that happens once in
-// about 2^64.
-uint64_t drawingKey(const cv::Mat &m)
-{
-    constexpr uint64_t kMultiplier = 0x9E3779B97F4A7C15ull;
-    uint64_t h = (uint64_t(uint32_t(m.rows)) << 32 | uint32_t(m.cols)) ^ (uint64_t(m.type()) << 56);
-    auto mix = [&](uint64_t word) {
-        h = (h ^ word) * kMultiplier;
-        h ^= h >> 29;
-    };
-    mix(0);
-    const size_t rowBytes = size_t(m.cols) * m.elemSize();
-    for (int y = 0; y < m.rows; ++y) {
-        const uchar *row = m.ptr(y);
-        size_t i = 0;
-        for (; i + 8 <= rowBytes; i += 8) {
-            uint64_t word;
-            std::memcpy(&word, row + i, 8);
-            mix(word);
-        }
-        uint64_t tail = 0;
-        std::memcpy(&tail, row + i, rowBytes - i);
-        mix(tail ^ (uint64_t(y) << 8));
-    }
-    return h;
-}
 
 // Where each pixel p lands, p + scale × flow(p), as a map for cv::remap
 // (scale −fraction: where a backward warp reads from).
@@ -202,6 +175,31 @@ cv::Mat fuseByLineEdges(const std::vector<cv::Mat> &candidates, const LineEdgeMa
 }
 } // namespace
 
+uint64_t drawingKey(const cv::Mat &m)
+{
+    constexpr uint64_t kMultiplier = 0x9E3779B97F4A7C15ull;
+    uint64_t h = (uint64_t(uint32_t(m.rows)) << 32 | uint32_t(m.cols)) ^ (uint64_t(m.type()) << 56);
+    auto mix = [&](uint64_t word) {
+        h = (h ^ word) * kMultiplier;
+        h ^= h >> 29;
+    };
+    mix(0);
+    const size_t rowBytes = size_t(m.cols) * m.elemSize();
+    for (int y = 0; y < m.rows; ++y) {
+        const uchar *row = m.ptr(y);
+        size_t i = 0;
+        for (; i + 8 <= rowBytes; i += 8) {
+            uint64_t word;
+            std::memcpy(&word, row + i, 8);
+            mix(word);
+        }
+        uint64_t tail = 0;
+        std::memcpy(&tail, row + i, rowBytes - i);
+        mix(tail ^ (uint64_t(y) << 8));
+    }
+    return h;
+}
+
 cv::Mat fuseLineFlows(const std::vector<cv::Mat> &candidates, const cv::Mat &from, const cv::Mat &to, size_t fallback)
 {
     CV_Assert(from.size() == to.size() && !candidates.empty() && candidates.front().size() == from.size());
@@ -256,8 +254,40 @@ bool parseMotionFlow(const std::string &name, MotionFlow *out)
 
 double MotionAligner::defaultBlur(DrawingMode mode) { return mode == DrawingMode::Scan ? 0.01 : 0.005; }
 
-MotionAligner::MotionAligner(DrawingMode mode, MotionSettings motion)
-    : m_mode(mode == DrawingMode::Scan ? DrawingMode::Scan : DrawingMode::Cel), m_motion(motion),
+bool FlowMemo::Kind::operator<(const Kind &o) const { return std::tie(flow, blur) < std::tie(o.flow, o.blur); }
+bool FlowMemo::Kind::operator==(const Kind &o) const { return flow == o.flow && blur == o.blur; }
+bool FlowMemo::Key::operator<(const Key &o) const { return std::tie(from, to, kind) < std::tie(o.from, o.to, o.kind); }
+
+FlowMemo::Kind FlowMemo::kindOf(const MotionSettings &motion)
+{
+    return {motion.flow, motion.flow == MotionFlow::Blur ? motion.blur : 0.0};
+}
+
+cv::Mat FlowMemo::find(const Key &key) const
+{
+    std::lock_guard<std::mutex> lock(m_mutex);
+    const auto it = m_flows.find(key);
+    return it == m_flows.end() ? cv::Mat() : it->second;
+}
+
+void FlowMemo::keep(const Key &key, const cv::Mat &flow)
+{
+    std::lock_guard<std::mutex> lock(m_mutex);
+    if (!m_onlyOneKind || key.kind == m_kind)
+        m_flows.emplace(key, flow);
+}
+
+void FlowMemo::keepOnly(const Kind &kind)
+{
+    std::lock_guard<std::mutex> lock(m_mutex);
+    m_onlyOneKind = true;
+    m_kind = kind;
+    for (auto it = m_flows.begin(); it != m_flows.end();)
+        it = it->first.kind == kind ? std::next(it) : m_flows.erase(it);
+}
+
+MotionAligner::MotionAligner(DrawingMode mode, MotionSettings motion, std::shared_ptr<FlowMemo> memo)
+    : m_mode(mode == DrawingMode::Scan ? DrawingMode::Scan : DrawingMode::Cel), m_motion(motion), m_memo(std::move(memo)),
       m_dis(cv::DISOpticalFlow::create(cv::DISOpticalFlow::PRESET_MEDIUM))
 {
     if (m_motion.blur <= 0)
@@ -342,17 +372,33 @@ cv::Mat MotionAligner::flowWith(cv::DISOpticalFlow &dis, const FlowInputs &from,
     CV_Assert(from.size == to.size);
     if (std::min(from.size.width, from.size.height) < 32 || m_motion.flow == MotionFlow::Hold)
         return cv::Mat(from.size, CV_32FC2, cv::Scalar::all(0));
-    cv::Mat f;
+    // One DIS flow, from the memo if it has it.
+    auto measured = [&](MotionFlow flow, double blur, const cv::Mat &fromImage, const cv::Mat &toImage) {
+        const FlowMemo::Key key{from.key, to.key, {flow, flow == MotionFlow::Blur ? blur : 0.0}};
+        cv::Mat f = m_memo ? m_memo->find(key) : cv::Mat();
+        if (f.empty()) {
+            dis.calc(fromImage, toImage, f);
+            if (m_memo)
+                m_memo->keep(key, f);
+        }
+        return f;
+    };
     if (m_motion.flow == MotionFlow::Fused) {
-        std::vector<cv::Mat> candidates(3);
-        dis.calc(from.blurred, to.blurred, candidates[0]);
-        dis.calc(from.blurredMore, to.blurredMore, candidates[1]);
-        dis.calc(from.distance, to.distance, candidates[2]);
-        return fuseByLineEdges(candidates, from.edges, to.edges, 0);
+        const FlowMemo::Key key{from.key, to.key, {MotionFlow::Fused, 0.0}};
+        cv::Mat fused = m_memo ? m_memo->find(key) : cv::Mat();
+        if (fused.empty()) {
+            const std::vector<cv::Mat> candidates{measured(MotionFlow::Blur, 0.01, from.blurred, to.blurred),
+                                                  measured(MotionFlow::Blur, 0.02, from.blurredMore, to.blurredMore),
+                                                  measured(MotionFlow::DistanceField, 0, from.distance, to.distance)};
+            fused = fuseByLineEdges(candidates, from.edges, to.edges, 0);
+            if (m_memo)
+                m_memo->keep(key, fused);
+        }
+        return fused;
     }
-    dis.calc(m_motion.flow == MotionFlow::DistanceField ? from.distance : from.blurred,
-             m_motion.flow == MotionFlow::DistanceField ? to.distance : to.blurred, f);
-    return f;
+    if (m_motion.flow == MotionFlow::DistanceField)
+        return measured(MotionFlow::DistanceField, 0, from.distance, to.distance);
+    return measured(MotionFlow::Blur, m_motion.blur, from.blurred, to.blurred);
 }
 
 void MotionAligner::forwardAndBackward(const std::function<void(cv::DISOpticalFlow &)> &forwardWork,
@@ -470,7 +516,8 @@ std::vector<size_t> spreadOver(const std::vector<size_t> &items, size_t count)
 // arcs through the drawings around by more than 5 %, on the cut's triplets
 // that have a drawing on each side (compared at `scale`, as the rest of
 // calibration). Without such triplets, arcs stay.
-bool straightIsBetter(const std::vector<cv::Mat> &drawings, DrawingMode mode, const MotionSettings &motion, double scale)
+bool straightIsBetter(const std::vector<cv::Mat> &drawings, DrawingMode mode, const MotionSettings &motion, double scale,
+                      const std::shared_ptr<FlowMemo> &memo)
 {
     std::vector<size_t> starts;
     for (size_t i = 2; i + 4 < drawings.size(); ++i)
@@ -496,7 +543,7 @@ bool straightIsBetter(const std::vector<cv::Mat> &drawings, DrawingMode mode, co
     runSideBySide(scores.size(), sideBySideThreads(), [&](size_t task) {
         const size_t i = checked[task / 2];
         const bool arcs = task % 2 == 1;
-        MotionAligner aligner(mode, arcs ? alongArcs : motion);
+        MotionAligner aligner(mode, arcs ? alongArcs : motion, memo);
         const DrawingsAround around{compared.at(i - 2), compared.at(i + 4)};
         const cv::Mat predicted = aligner.inbetweensAt(compared.at(i), compared.at(i + 2), {0.5}, arcs ? around : DrawingsAround{}).front();
         const cv::Mat &target = compared.at(i + 1);
@@ -572,7 +619,11 @@ MotionSettings calibrateMotion(const std::vector<cv::Mat> &drawings, DrawingMode
     };
     // Each (candidate, triplet) is scored on its own, with its own aligner,
     // side by side; the scores are summed afterwards in a fixed order, so
-    // the pick does not depend on the number of threads.
+    // the pick does not depend on the number of threads. The aligners share
+    // their flows (the fused candidate, first, measures the three single
+    // flows after it; the arcs' last step the pairs' flows again): a flow
+    // from the memo is the one measured afresh, bit for bit.
+    const auto memo = std::make_shared<FlowMemo>();
     const size_t tasks = flows.size() * checked.size();
     std::vector<std::vector<double>> taskScores(tasks);
     runSideBySide(tasks, sideBySideThreads(), [&](size_t task) {
@@ -581,7 +632,7 @@ MotionSettings calibrateMotion(const std::vector<cv::Mat> &drawings, DrawingMode
         const size_t i = checked[k];
         const cv::Mat &first = compared.at(i), &target = compared.at(i + 1), &last = compared.at(i + 2);
         std::vector<double> &scores = taskScores[task];
-        MotionAligner aligner(mode, flow);
+        MotionAligner aligner(mode, flow, memo);
         if (mode == DrawingMode::Scan) {
             // Line art is judged on the first drawing moved alone.
             scores = {chamferTerms(aligner.firstTowardMiddle(first, last), target, kLineThreshold).chamfer()};
@@ -618,7 +669,10 @@ MotionSettings calibrateMotion(const std::vector<cv::Mat> &drawings, DrawingMode
         }
     }
     MotionSettings chosen = bestScore < kSwitchMargin * defaultScore ? best : flows.front();
-    chosen.arcs = chosen.flow != MotionFlow::Hold && !straightIsBetter(drawings, mode, chosen, scale);
+    // The last step measures only the chosen kind: its flows of the
+    // triplets above are kept for it, the rest let go.
+    memo->keepOnly(FlowMemo::kindOf(chosen));
+    chosen.arcs = chosen.flow != MotionFlow::Hold && !straightIsBetter(drawings, mode, chosen, scale, memo);
     return chosen;
 }
 cv::Mat MotionAligner::firstTowardMiddle(const cv::Mat &first, const cv::Mat &second)

@@ -32,7 +32,9 @@
 
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -108,9 +110,52 @@ struct AlignedPair {
     cv::Mat second;  // second drawing moved halfway toward the first
 };
 
+// A drawing known by its contents: a 64-bit hash of its size, type and
+// bytes (a multiply-xorshift over 8-byte words; about 2 ms for a 1280×800
+// RGB float drawing, against 0.1 s for one flow). Drawings that hash alike
+// are taken for the same; for drawings that differ that happens once in
+// about 2^64.
+uint64_t drawingKey(const cv::Mat &m);
+
+// Flows already measured, known by their two drawings' contents
+// (drawingKey) and what they were measured on, for aligners that work on
+// the same drawings with different settings (calibration's candidates):
+// the fused flow's three are the single-flow candidates' flows. It keeps
+// every flow measured, or only those of the kinds it is told to keep.
+// Thread-safe: aligners on several threads may share one; two that need
+// the same flow at once may both measure it.
+class FlowMemo {
+public:
+    struct Kind {
+        MotionFlow flow = MotionFlow::Blur;
+        double blur = 0; // Blur only
+        bool operator<(const Kind &o) const;
+        bool operator==(const Kind &o) const;
+    };
+    struct Key {
+        uint64_t from = 0, to = 0;
+        Kind kind;
+        bool operator<(const Key &o) const;
+    };
+    static Kind kindOf(const MotionSettings &motion);
+
+    cv::Mat find(const Key &key) const; // empty if not kept
+    void keep(const Key &key, const cv::Mat &flow);
+    // From now on only flows of `kind` are kept; the others are dropped.
+    void keepOnly(const Kind &kind);
+
+private:
+    mutable std::mutex m_mutex;
+    std::map<Key, cv::Mat> m_flows;
+    bool m_onlyOneKind = false;
+    Kind m_kind;
+};
+
 class MotionAligner {
 public:
-    explicit MotionAligner(DrawingMode mode = DrawingMode::Cel, MotionSettings motion = {});
+    // With a memo, each flow is looked up there before it is measured, and
+    // kept there after (a fused flow's three too).
+    explicit MotionAligner(DrawingMode mode = DrawingMode::Cel, MotionSettings motion = {}, std::shared_ptr<FlowMemo> memo = nullptr);
 
     // Flow from `from` to `to` (CV_32FC2): from(p) ≈ to(p + flow(p)).
     // Line art has texture only on its lines; the drawings are blurred first
@@ -207,6 +252,7 @@ private:
     MotionSettings m_motion;
     std::vector<KnownFlow> m_lastArcFlows; // the last arcFlows' (the settings never change)
     std::vector<std::shared_ptr<const FlowInputs>> m_keptInputs; // the last inputsOf's
+    std::shared_ptr<FlowMemo> m_memo;                               // may be null
     cv::Ptr<cv::DISOpticalFlow> m_dis;         // forward flows (and flow())
     cv::Ptr<cv::DISOpticalFlow> m_disBackward; // backward flows beside the forward ones; made when first needed
 };

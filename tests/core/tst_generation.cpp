@@ -916,6 +916,48 @@ private Q_SLOTS:
         }
     }
 
+    // Aligners sharing a FlowMemo (calibration's candidates) take each
+    // flow from it when it has it: the fused flow's three are then the
+    // single flows, and every flow is the one measured afresh, kind by
+    // kind. keepOnly lets the other kinds go.
+    void alignersSharingAMemoMeasureEachFlowOnce()
+    {
+        auto figure = [](int cx) {
+            cv::Mat m(120, 160, CV_32FC3, cv::Scalar::all(1.0));
+            cv::circle(m, cv::Point(cx, 50), 20, cv::Scalar::all(0.0), 2, cv::LINE_AA);
+            cv::line(m, cv::Point(cx, 70), cv::Point(cx + 16, 100), cv::Scalar::all(0.0), 2, cv::LINE_AA);
+            return m;
+        };
+        const cv::Mat a = figure(60), b = figure(74);
+        const std::vector<MotionSettings> kinds{{MotionFlow::Fused, 0},         {MotionFlow::Blur, 0.01}, {MotionFlow::Blur, 0.02},
+                                                {MotionFlow::DistanceField, 0}, {MotionFlow::Blur, 0.03}, {MotionFlow::Fused, 0}};
+        const auto memo = std::make_shared<FlowMemo>();
+        for (const MotionSettings &motion : kinds) {
+            const cv::Mat shared = MotionAligner(DrawingMode::Scan, motion, memo).flow(a, b);
+            const cv::Mat afresh = MotionAligner(DrawingMode::Scan, motion).flow(a, b);
+            QCOMPARE(cv::norm(shared, afresh, cv::NORM_INF), 0.0);
+        }
+        const FlowMemo::Key blurred{drawingKey(a), drawingKey(b), {MotionFlow::Blur, 0.01}};
+        const FlowMemo::Key fused{drawingKey(a), drawingKey(b), {MotionFlow::Fused, 0}};
+        QVERIFY(!memo->find(blurred).empty());
+        QVERIFY(!memo->find(fused).empty());
+        QVERIFY(memo->find({drawingKey(b), drawingKey(a), {MotionFlow::Fused, 0}}).empty()); // never measured
+
+        // What the memo holds is what an aligner with it returns: a flow
+        // kept by hand (3 px to the right everywhere) comes back as it is.
+        const auto planted = std::make_shared<FlowMemo>();
+        const cv::Mat right(a.size(), CV_32FC2, cv::Scalar(3.0, 0.0));
+        planted->keep(blurred, right);
+        QCOMPARE(cv::norm(MotionAligner(DrawingMode::Scan, {MotionFlow::Blur, 0.01}, planted).flow(a, b), right, cv::NORM_INF), 0.0);
+        QVERIFY(cv::norm(MotionAligner(DrawingMode::Scan, {MotionFlow::Blur, 0.02}, planted).flow(a, b), right, cv::NORM_INF) > 0.5);
+
+        memo->keepOnly(FlowMemo::kindOf({MotionFlow::Fused, 0}));
+        QVERIFY(memo->find(blurred).empty());
+        QVERIFY(!memo->find(fused).empty());
+        MotionAligner(DrawingMode::Scan, {MotionFlow::Blur, 0.01}, memo).flow(a, b);
+        QVERIFY(memo->find(blurred).empty()); // measured, not kept
+    }
+
     // A cut larger than kCalibrationShorterSide is calibrated on smaller
     // copies; the picks must still follow the cut: the same ring, eight
     // times as large (768 × 1024), moving and held.
