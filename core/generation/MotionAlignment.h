@@ -22,7 +22,9 @@
 //   0.87 dB on `synfig_eye_open` (docs/quality.md, "Cels moved forward").
 //
 // Not thread-safe: owns up to two cv::DISOpticalFlow objects (one per
-// direction, which it runs side by side); use one instance per thread.
+// direction, which it runs side by side) and the inputs of the drawings
+// it last measured; use one instance per thread (instances on several
+// threads may share one FlowMemo).
 
 #include "generation/Interpolator.h"
 #include "io/Cut.h"
