@@ -374,7 +374,7 @@ cv::Mat MotionAligner::flowWith(cv::DISOpticalFlow &dis, const FlowInputs &from,
         return cv::Mat(from.size, CV_32FC2, cv::Scalar::all(0));
     // One DIS flow, from the memo if it has it.
     auto measured = [&](MotionFlow flow, double blur, const cv::Mat &fromImage, const cv::Mat &toImage) {
-        const FlowMemo::Key key{from.key, to.key, {flow, flow == MotionFlow::Blur ? blur : 0.0}};
+        const FlowMemo::Key key{from.key, to.key, FlowMemo::kindOf({flow, blur})};
         cv::Mat f = m_memo ? m_memo->find(key) : cv::Mat();
         if (f.empty()) {
             dis.calc(fromImage, toImage, f);
@@ -384,7 +384,7 @@ cv::Mat MotionAligner::flowWith(cv::DISOpticalFlow &dis, const FlowInputs &from,
         return f;
     };
     if (m_motion.flow == MotionFlow::Fused) {
-        const FlowMemo::Key key{from.key, to.key, {MotionFlow::Fused, 0.0}};
+        const FlowMemo::Key key{from.key, to.key, FlowMemo::kindOf(m_motion)};
         cv::Mat fused = m_memo ? m_memo->find(key) : cv::Mat();
         if (fused.empty()) {
             const std::vector<cv::Mat> candidates{measured(MotionFlow::Blur, 0.01, from.blurred, to.blurred),

@@ -896,7 +896,7 @@ GenResult measureGeneration(const Options &o, const std::string &label, double w
 // drawing are two of the four; for line art the same with each flow
 // three fused (MotionFlow::Fused, calibration's default for line art).
 // They alternate, so that drift in the machine's speed reaches all alike.
-// `drawings`: six consecutive; the pair is drawings 1 and 2.
+// `drawings`: eight consecutive; the pair is drawings 1 and 2.
 struct MotionPairTimes {
     double fromPair = 0;
     double specOrder = 0;
@@ -920,7 +920,8 @@ MotionPairTimes measureMotionPair(DrawingMode mode, const std::vector<cv::Mat> &
         return out.size() == 3 ? secondsSince(t0) : 0.0;
     };
     auto keepBest = [](double &kept, double seconds, int r) { kept = r == 0 ? seconds : std::min(kept, seconds); };
-    // Drawings 3 → 4 share none of 1 → 2's flows; 2 → 3 follows 1 → 2.
+    // 5 → 6 (with 4 and 7 around) shares no drawing with 1 → 2 (0 to 3),
+    // so neither its flows nor its drawings' flow inputs; 2 → 3 follows 1 → 2.
     auto alongArcs = [&](MotionInterpolator &m, int first) {
         return timed([&] { return m.inbetweens(drawings.at(size_t(first)), drawings.at(size_t(first + 1)), 4,
                                                DrawingsAround{drawings.at(size_t(first - 1)), drawings.at(size_t(first + 2))}); });
@@ -938,7 +939,7 @@ MotionPairTimes measureMotionPair(DrawingMode mode, const std::vector<cv::Mat> &
             if (fusedFlows && mode != DrawingMode::Scan)
                 break; // cels are never fused
             MotionInterpolator &m = fusedFlows ? fusedAlongArcs : motionAlongArcs;
-            alongArcs(m, 3);
+            alongArcs(m, 5);
             keepBest(fusedFlows ? best.fusedAlongArcs : best.alongArcs, alongArcs(m, 1), r);
             keepBest(fusedFlows ? best.fusedAlongArcsInOrder : best.alongArcsInOrder, alongArcs(m, 2), r);
         }
@@ -1426,8 +1427,8 @@ int main(int argc, char **argv)
     if (want("motion")) {
         const cv::Size frame = o.quick ? cv::Size(877, 620) : cv::Size(1754, 1240);
         const int repeats = o.repeats > 0 ? o.repeats : (o.quick ? 1 : 5);
-        // Six consecutive drawings: the pair is the second and third.
-        const std::vector<cv::Mat> drawings = renderFrames(randomScene(7), 6, frame);
+        // Eight consecutive drawings: the pair is the second and third.
+        const std::vector<cv::Mat> drawings = renderFrames(randomScene(7), 8, frame);
         std::printf("\n== 7. Motion alone at x4 (MotionInterpolator, one pair of %dx%d synthetic drawings, best of %d, %d threads) ==\n",
                     frame.width, frame.height, repeats, cv::getNumThreads());
         std::printf("   %-5s %15s %15s %9s %16s %12s %12s %12s %12s\n", "mode", "from the pair s", "SPEC 5 order s", "speed-up",
