@@ -1796,6 +1796,10 @@ Run &apos;inbetween COMMAND --help&apos; for the options of a command.</source>
         <translation>、1 枚目の絵を補正</translation>
     </message>
     <message>
+        <source>, erasing misplaced lines of the first drawing</source>
+        <translation>、1 枚目の絵のずれた線を消す補正のみ</translation>
+    </message>
+    <message>
         <source>, correcting the mean</source>
         <translation>、平均を補正</translation>
     </message>

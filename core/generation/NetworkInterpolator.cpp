@@ -1,4 +1,5 @@
 #include "generation/NetworkInterpolator.h"
+#include "evaluation/Metrics.h"
 #include "generation/MotionAlignment.h"
 #include "net/TensorImage.h"
 #include "training/Precision.h"
@@ -53,6 +54,21 @@ cv::Mat featherMask(cv::Size size, int margin, bool left, bool top, bool right, 
 
 NetworkInterpolator::~NetworkInterpolator() = default;
 
+cv::Mat keepErasures(const cv::Mat &base, const cv::Mat &corrected)
+{
+    CV_Assert(base.type() == CV_32FC3 && corrected.type() == CV_32FC3 && base.size() == corrected.size());
+    cv::Mat out = base.clone();
+    auto gray = [](const cv::Vec3f &v) { return 0.299f * v[0] + 0.587f * v[1] + 0.114f * v[2]; };
+    for (int y = 0; y < base.rows; ++y) {
+        const cv::Vec3f *b = base.ptr<cv::Vec3f>(y), *c = corrected.ptr<cv::Vec3f>(y);
+        cv::Vec3f *o = out.ptr<cv::Vec3f>(y);
+        for (int x = 0; x < base.cols; ++x)
+            if (gray(b[x]) < float(kLineThreshold) && gray(c[x]) >= kEraseLevel)
+                o[x] = cv::Vec3f(1.f, 1.f, 1.f);
+    }
+    return out;
+}
+
 cv::Mat NetworkInterpolator::residualBase(const NetworkConfig &config, const cv::Mat &first, const cv::Mat &second)
 {
     if (config.residualFromFirst)
@@ -73,8 +89,12 @@ cv::Mat NetworkInterpolator::interpolate(const cv::Mat &first, const cv::Mat &se
         if (!m_options.applyNetwork)
             return residualBase(m_net->config(), aligned.first, aligned.second);
         out = runTiled(aligned.first, aligned.second);
+        if (m_net->config().eraseOnly)
+            out = keepErasures(residualBase(m_net->config(), aligned.first, aligned.second), out);
     } else {
         out = runTiled(first, second);
+        if (m_net->config().eraseOnly) // already aligned (the trainer's refinement check)
+            out = keepErasures(residualBase(m_net->config(), first, second), out);
     }
     if (m_options.cleanOutput && m_options.mode == DrawingMode::Scan)
         out = cleanLineArt(out);

@@ -31,6 +31,16 @@ struct InferenceOptions {
     }
 };
 
+// Corrected gray at or above which an erase-only correction
+// (NetworkConfig::eraseOnly) turns a pixel of ink to paper.
+constexpr float kEraseLevel = 0.9f;
+
+// `base` (the first moved drawing) with its ink (gray below the metrics'
+// 0.99 line threshold) turned to white where `corrected` is at least
+// kEraseLevel; every other pixel is base's. Both CV_32FC3 of one size; gray
+// as the metrics take it (0.299 R + 0.587 G + 0.114 B).
+cv::Mat keepErasures(const cv::Mat &base, const cv::Mat &corrected);
+
 class MotionAligner;
 
 class NetworkInterpolator : public Interpolator {

@@ -136,8 +136,10 @@ QString describeNetwork(const NetworkConfig &n)
     if (n.shape.lowStreamWidth != 1.0)
         text += TrainerText::tr(", low-resolution stream ×%1").arg(n.shape.lowStreamWidth, 0, 'g', 3);
     text += TrainerText::tr(", output %1").arg(QString::fromLatin1(activationName(n.output)));
-    if (n.residual)
-        text += n.residualFromFirst ? TrainerText::tr(", correcting the first drawing") : TrainerText::tr(", correcting the mean");
+    if (n.residual && n.residualFromFirst)
+        text += n.eraseOnly ? TrainerText::tr(", erasing misplaced lines of the first drawing") : TrainerText::tr(", correcting the first drawing");
+    else if (n.residual)
+        text += TrainerText::tr(", correcting the mean");
     return text;
 }
 
@@ -278,6 +280,8 @@ Status runTraining(const TrainingRequest &request, TrainingControl &control, con
             // Line art is moved forward (MotionAlignment.h): correct the first
             // moved drawing rather than the doubled mean of both.
             settings.network.residualFromFirst = settings.mode == DrawingMode::Scan;
+            // ... and let that correction only erase (NetworkConfig::eraseOnly).
+            settings.network.eraseOnly = settings.mode == DrawingMode::Scan;
         }
         if (!resumeFrom && settings.alignInputs) {
             settings.motion = calibrateMotion(*request.drawings, settings.mode);

@@ -122,6 +122,7 @@ QJsonObject TrainingSettings::toJson() const
     o[QStringLiteral("alignInputs")] = alignInputs;
     o[QStringLiteral("residual")] = network.residual;
     o[QStringLiteral("residualFromFirst")] = network.residualFromFirst;
+    o[QStringLiteral("eraseOnly")] = network.eraseOnly;
     o[QStringLiteral("cleanOutput")] = cleanOutput;
     o[QStringLiteral("motionFlow")] = QString::fromLatin1(motionFlowName(motion.flow));
     o[QStringLiteral("motionBlur")] = motion.blur;
@@ -175,7 +176,8 @@ std::optional<TrainingSettings> TrainingSettings::fromJson(const QJsonObject &o,
     if (!number("checkpointIntervalSeconds", kMinCheckpointIntervalSeconds, 1e7, &s.checkpointIntervalSeconds)) return fail("checkpointIntervalSeconds");
     for (auto [key, field] : {std::pair{"alignInputs", &s.alignInputs}, std::pair{"cleanOutput", &s.cleanOutput},
                                std::pair{"residual", &s.network.residual},
-                               std::pair{"residualFromFirst", &s.network.residualFromFirst}}) {
+                               std::pair{"residualFromFirst", &s.network.residualFromFirst},
+                               std::pair{"eraseOnly", &s.network.eraseOnly}}) {
         const QJsonValue v = o.value(QLatin1String(key));
         if (v.isUndefined())
             continue; // written before the option existed: the paper's behaviour

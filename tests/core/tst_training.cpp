@@ -335,6 +335,93 @@ private Q_SLOTS:
         }
     }
 
+    // keepErasures by hand: ink becomes paper only where the corrected gray
+    // reaches kEraseLevel (0.9); paper and what the metrics count as paper
+    // (gray ≥ 0.99) stay as they are whatever the correction says.
+    void erasuresAreKeptAndNothingElse()
+    {
+        const std::vector<cv::Vec3f> base{{0.2f, 0.2f, 0.2f}, {0.2f, 0.2f, 0.2f}, {1, 1, 1},
+                                          {0.995f, 0.995f, 0.995f}, {0.9f, 0.1f, 0.1f}, {0.2f, 0.2f, 0.2f}};
+        // gray of the red ink: 0.299·0.9 + 0.587·0.1 + 0.114·0.1 = 0.3398
+        const std::vector<cv::Vec3f> corrected{{0.95f, 0.95f, 0.95f}, {0.85f, 0.85f, 0.85f}, {0.3f, 0.3f, 0.3f},
+                                               {0.95f, 0.95f, 0.95f}, {0.92f, 0.92f, 0.92f}, {0.9f, 0.9f, 0.9f}};
+        const std::vector<cv::Vec3f> expected{{1, 1, 1}, {0.2f, 0.2f, 0.2f}, {1, 1, 1},
+                                              {0.995f, 0.995f, 0.995f}, {1, 1, 1}, {1, 1, 1}};
+        cv::Mat b(1, int(base.size()), CV_32FC3), c(1, int(base.size()), CV_32FC3);
+        for (int i = 0; i < b.cols; ++i) {
+            b.at<cv::Vec3f>(0, i) = base[size_t(i)];
+            c.at<cv::Vec3f>(0, i) = corrected[size_t(i)];
+        }
+        const cv::Mat out = keepErasures(b, c);
+        for (int i = 0; i < b.cols; ++i)
+            QVERIFY2(out.at<cv::Vec3f>(0, i) == expected[size_t(i)], qPrintable(QStringLiteral("pixel %1").arg(i)));
+    }
+
+    // An erase-only line-art network (what the trainer makes for the aligned
+    // preset) cannot draw: an output bias of −0.3, which turns the paper of
+    // a free correction grey, leaves the moved drawing exactly as it is;
+    // one of +0.95 erases its ink and only that.
+    void eraseOnlyCorrectionCannotDraw()
+    {
+        TrainingSettings s = *presetSettings("aligned");
+        s.mode = DrawingMode::Scan;
+        s.network.shape.width = 0.125;
+        s.network.residualFromFirst = true;
+        const cv::Mat white(32, 32, CV_32FC3, cv::Scalar::all(1.0));
+        cv::Mat dot = white.clone();
+        dot.at<cv::Vec3f>(16, 16) = cv::Vec3f(0, 0, 0);
+        auto run = [&](bool eraseOnly, float bias) {
+            NetworkConfig config = s.network;
+            config.eraseOnly = eraseOnly;
+            InbetweenNet net(config);
+            torch::NoGradGuard noGrad;
+            for (auto &p : net->named_parameters())
+                if (p.key() == "high28.bias")
+                    p.value().fill_(bias);
+            InferenceOptions options; // inputs aligned already, as in the refinement check
+            options.mode = DrawingMode::Scan;
+            NetworkInterpolator model(net, torch::kCPU, Precision::Float32, TilingSettings{}, options);
+            return model.interpolate(dot, white);
+        };
+        QVERIFY(std::abs(run(false, -0.3f).at<cv::Vec3f>(2, 2)[0] - 0.7f) < 1e-5); // a free correction greys paper
+        QCOMPARE(cv::norm(run(true, -0.3f), dot, cv::NORM_INF), 0.0);
+        QCOMPARE(cv::norm(run(true, 0.95f), white, cv::NORM_INF), 0.0);
+    }
+
+    // The trainer makes the aligned preset's line-art correction erase-only
+    // and leaves cels' free; the choice is kept with the model, and a model
+    // written before it existed corrects freely as it did.
+    void eraseOnlyIsSetForLineArtAndStored()
+    {
+        for (DrawingMode mode : {DrawingMode::Scan, DrawingMode::Cel}) {
+            QTemporaryDir dir;
+            const fs::path model = dir.filePath(QStringLiteral("m.ibm")).toStdString();
+            TrainingRequest r = tinyRequest(model, 1);
+            TrainingSettings s = *presetSettings("aligned");
+            s.mode = mode;
+            s.network.shape.width = 0.125;
+            s.cropWidth = s.cropHeight = 48;
+            s.batchSize = 1;
+            r.settings = s;
+            TrainingControl control;
+            const Status status = runTraining(r, control, {});
+            QVERIFY2(status.ok(), status.message.c_str());
+            const NetworkConfig stored = Checkpoint::read(model)->info().settings.network;
+            QCOMPARE(stored.eraseOnly, mode == DrawingMode::Scan);
+            QCOMPARE(stored.residualFromFirst, mode == DrawingMode::Scan);
+        }
+        TrainingSettings settings = *presetSettings("aligned");
+        settings.network.eraseOnly = true;
+        QJsonObject json = settings.toJson();
+        std::string error;
+        QCOMPARE(TrainingSettings::fromJson(json, &error)->network.eraseOnly, true);
+        json.remove(QStringLiteral("eraseOnly"));
+        QCOMPARE(TrainingSettings::fromJson(json, &error)->network.eraseOnly, false);
+        json[QStringLiteral("eraseOnly")] = 1;
+        QVERIFY(!TrainingSettings::fromJson(json, &error).has_value());
+        QVERIFY(error.find("eraseOnly") != std::string::npos);
+    }
+
     // What the person who trained is told about the network's use: the
     // check's own figures, or that there was nothing to check it on; and
     // nothing for the paper's presets, whose output is the network's.
