@@ -57,15 +57,9 @@ NetworkInterpolator::~NetworkInterpolator() = default;
 cv::Mat keepErasures(const cv::Mat &base, const cv::Mat &corrected)
 {
     CV_Assert(base.type() == CV_32FC3 && corrected.type() == CV_32FC3 && base.size() == corrected.size());
+    const cv::Mat erased = (grayOf(base) < kLineThreshold) & (grayOf(corrected) >= kEraseLevel);
     cv::Mat out = base.clone();
-    auto gray = [](const cv::Vec3f &v) { return 0.299f * v[0] + 0.587f * v[1] + 0.114f * v[2]; };
-    for (int y = 0; y < base.rows; ++y) {
-        const cv::Vec3f *b = base.ptr<cv::Vec3f>(y), *c = corrected.ptr<cv::Vec3f>(y);
-        cv::Vec3f *o = out.ptr<cv::Vec3f>(y);
-        for (int x = 0; x < base.cols; ++x)
-            if (gray(b[x]) < float(kLineThreshold) && gray(c[x]) >= kEraseLevel)
-                o[x] = cv::Vec3f(1.f, 1.f, 1.f);
-    }
+    out.setTo(cv::Scalar::all(1.0), erased);
     return out;
 }
 
@@ -80,22 +74,20 @@ cv::Mat NetworkInterpolator::residualBase(const NetworkConfig &config, const cv:
 
 cv::Mat NetworkInterpolator::interpolate(const cv::Mat &first, const cv::Mat &second)
 {
-    cv::Mat out;
+    // The network's inputs: the pair moved toward the middle, or as given
+    // (without an aligner: already aligned, as in the trainer's check).
+    AlignedPair inputs{first, second};
     if (m_aligner) {
         // A rejected correction from the first input needs only that input moved.
         if (!m_options.applyNetwork && m_net->config().residualFromFirst)
             return m_aligner->firstTowardMiddle(first, second);
-        const AlignedPair aligned = m_aligner->alignTowardMiddle(first, second);
+        inputs = m_aligner->alignTowardMiddle(first, second);
         if (!m_options.applyNetwork)
-            return residualBase(m_net->config(), aligned.first, aligned.second);
-        out = runTiled(aligned.first, aligned.second);
-        if (m_net->config().eraseOnly)
-            out = keepErasures(residualBase(m_net->config(), aligned.first, aligned.second), out);
-    } else {
-        out = runTiled(first, second);
-        if (m_net->config().eraseOnly) // already aligned (the trainer's refinement check)
-            out = keepErasures(residualBase(m_net->config(), first, second), out);
+            return residualBase(m_net->config(), inputs.first, inputs.second);
     }
+    cv::Mat out = runTiled(inputs.first, inputs.second);
+    if (m_net->config().eraseOnly)
+        out = keepErasures(residualBase(m_net->config(), inputs.first, inputs.second), out);
     if (m_options.cleanOutput && m_options.mode == DrawingMode::Scan)
         out = cleanLineArt(out);
     return out;
