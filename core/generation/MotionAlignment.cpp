@@ -767,25 +767,33 @@ MotionAligner::ArcFlows MotionAligner::arcFlows(const cv::Mat &first, const cv::
     return flows;
 }
 
+// Going back from the second drawing, time runs the other way: its
+// drawing "before" is the one after the pair, and the first's "after" the
+// one before.
+cv::Mat MotionAligner::ArcFlows::firstMove(double fraction) const
+{
+    return arcDisplacement(forward, firstToBefore, secondToAfter, fraction);
+}
+
+cv::Mat MotionAligner::ArcFlows::secondMove(double fraction) const
+{
+    return arcDisplacement(backward, secondToAfter, firstToBefore, 1.0 - fraction);
+}
+
 std::vector<cv::Mat> MotionAligner::inbetweensAlongArcs(const cv::Mat &first, const cv::Mat &second,
                                                         const std::vector<double> &fractions, const DrawingsAround &around)
 {
-    // Going back from the second drawing, time runs the other way: its
-    // drawing "before" is the one after the pair, and the first's "after"
-    // the one before.
     const bool lineArt = m_mode == DrawingMode::Scan;
     const bool needBackward = !lineArt || std::any_of(fractions.begin(), fractions.end(), [](double t) { return t > 0.5; });
     const ArcFlows flows = arcFlows(first, second, around, needBackward);
-    auto firstMove = [&](double t) { return arcDisplacement(flows.forward, flows.firstToBefore, flows.secondToAfter, t); };
-    auto secondMove = [&](double t) { return arcDisplacement(flows.backward, flows.secondToAfter, flows.firstToBefore, 1.0 - t); };
     std::vector<cv::Mat> out(fractions.size());
     for (size_t k = 0; k < fractions.size(); ++k) {
         const double t = fractions[k];
         if (lineArt) {
-            out[k] = t <= 0.5 ? moveLinesByFlow(first, firstMove(t), 1.0) : moveLinesByFlow(second, secondMove(t), 1.0);
+            out[k] = t <= 0.5 ? moveLinesByFlow(first, flows.firstMove(t), 1.0) : moveLinesByFlow(second, flows.secondMove(t), 1.0);
             continue;
         }
-        const AlignedPair pair = celsMoved(first, second, firstMove(t), secondMove(t), t);
+        const AlignedPair pair = celsMoved(first, second, flows.firstMove(t), flows.secondMove(t), t);
         cv::addWeighted(pair.first, 1.0 - t, pair.second, t, 0.0, out[k]);
     }
     return out;
@@ -826,6 +834,29 @@ std::vector<cv::Mat> MotionAligner::inbetweensAt(const cv::Mat &first, const cv:
         const AlignedPair pair = celsToward(first, second, forward, backward, t);
         cv::addWeighted(pair.first, 1.0 - t, pair.second, t, 0.0, out[k]);
     }
+    return out;
+}
+
+std::vector<MovedPair> MotionAligner::lineArtPairsAt(const cv::Mat &first, const cv::Mat &second,
+                                                     const std::vector<double> &fractions, const DrawingsAround &around)
+{
+    CV_Assert(m_mode == DrawingMode::Scan);
+    std::vector<MovedPair> out(fractions.size());
+    auto place = [&](size_t k, cv::Mat fromFirst, cv::Mat fromSecond) {
+        out[k] = fractions[k] <= 0.5 ? MovedPair{std::move(fromFirst), std::move(fromSecond)}
+                                     : MovedPair{std::move(fromSecond), std::move(fromFirst)};
+    };
+    if (m_motion.arcs && m_motion.flow != MotionFlow::Hold && around.complete()) {
+        const ArcFlows flows = arcFlows(first, second, around, true);
+        for (size_t k = 0; k < fractions.size(); ++k)
+            place(k, moveLinesByFlow(first, flows.firstMove(fractions[k]), 1.0),
+                  moveLinesByFlow(second, flows.secondMove(fractions[k]), 1.0));
+        return out;
+    }
+    cv::Mat forward, backward;
+    bothFlows(first, second, &forward, &backward);
+    for (size_t k = 0; k < fractions.size(); ++k)
+        place(k, moveLinesByFlow(first, forward, fractions[k]), moveLinesByFlow(second, backward, 1.0 - fractions[k]));
     return out;
 }
 

@@ -112,6 +112,14 @@ struct AlignedPair {
     cv::Mat second;  // second drawing moved halfway toward the first
 };
 
+// A line-art pair's two drawings moved to one place between them: `nearer`
+// is the one the motion alone takes that frame from (the first drawing up
+// to ½, the second beyond), `farther` the other.
+struct MovedPair {
+    cv::Mat nearer;
+    cv::Mat farther;
+};
+
 // A drawing known by its contents: a 64-bit hash of its size, type and
 // bytes (a multiply-xorshift over 8-byte words; about 2 ms for a 1280×800
 // RGB float drawing, against 0.1 s for one flow). Drawings that hash alike
@@ -187,6 +195,12 @@ public:
     // pair); else `around` is not looked at.
     std::vector<cv::Mat> inbetweensAt(const cv::Mat &first, const cv::Mat &second, const std::vector<double> &fractions,
                                       const DrawingsAround &around = {});
+    // Line art only: at each of `fractions` both drawings moved there as
+    // inbetweensAt moves them (along arcs where it would), so that each
+    // pair's `nearer` is inbetweensAt's frame pixel for pixel. What an
+    // erase-only correction looks at (NetworkInterpolator).
+    std::vector<MovedPair> lineArtPairsAt(const cv::Mat &first, const cv::Mat &second, const std::vector<double> &fractions,
+                                          const DrawingsAround &around = {});
 
     DrawingMode mode() const { return m_mode; }
 
@@ -215,6 +229,10 @@ private:
     struct ArcFlows {
         cv::Mat forward, backward; // first → second, second → first
         cv::Mat firstToBefore, secondToAfter;
+        // Each drawing's displacement to the inbetween at `fraction` of the
+        // way from the first to the second (arcDisplacement).
+        cv::Mat firstMove(double fraction) const;
+        cv::Mat secondMove(double fraction) const; // needs `backward`
     };
     ArcFlows arcFlows(const cv::Mat &first, const cv::Mat &second, const DrawingsAround &around, bool needBackward);
     std::vector<cv::Mat> inbetweensAlongArcs(const cv::Mat &first, const cv::Mat &second, const std::vector<double> &fractions,

@@ -57,7 +57,9 @@ NetworkInterpolator::~NetworkInterpolator() = default;
 cv::Mat keepErasures(const cv::Mat &base, const cv::Mat &corrected)
 {
     CV_Assert(base.type() == CV_32FC3 && corrected.type() == CV_32FC3 && base.size() == corrected.size());
-    const cv::Mat erased = (grayOf(base) < kLineThreshold) & (grayOf(corrected) >= kEraseLevel);
+    const cv::Mat baseGray = grayOf(base), correctedGray = grayOf(corrected);
+    const cv::Mat erased =
+        (baseGray < kLineThreshold) & (correctedGray >= kEraseLevel) & (correctedGray - baseGray >= kEraseLift);
     cv::Mat out = base.clone();
     out.setTo(cv::Scalar::all(1.0), erased);
     return out;
@@ -72,37 +74,71 @@ cv::Mat NetworkInterpolator::residualBase(const NetworkConfig &config, const cv:
     return mean;
 }
 
-cv::Mat NetworkInterpolator::interpolate(const cv::Mat &first, const cv::Mat &second)
+bool NetworkInterpolator::erasesMotion() const
 {
-    // The network's inputs: the pair moved toward the middle, or as given
-    // (without an aligner: already aligned, as in the trainer's check).
-    AlignedPair inputs{first, second};
-    if (m_aligner) {
-        // A rejected correction from the first input needs only that input moved.
-        if (!m_options.applyNetwork && m_net->config().residualFromFirst)
-            return m_aligner->firstTowardMiddle(first, second);
-        inputs = m_aligner->alignTowardMiddle(first, second);
-        if (!m_options.applyNetwork)
-            return residualBase(m_net->config(), inputs.first, inputs.second);
-    }
-    cv::Mat out = runTiled(inputs.first, inputs.second);
+    return m_aligner && m_aligner->mode() == DrawingMode::Scan && m_net->config().eraseOnly;
+}
+
+cv::Mat NetworkInterpolator::corrected(const cv::Mat &first, const cv::Mat &second)
+{
+    cv::Mat out = runTiled(first, second);
     if (m_net->config().eraseOnly)
-        out = keepErasures(residualBase(m_net->config(), inputs.first, inputs.second), out);
+        out = keepErasures(residualBase(m_net->config(), first, second), out);
     if (m_options.cleanOutput && m_options.mode == DrawingMode::Scan)
         out = cleanLineArt(out);
     return out;
 }
 
-std::vector<cv::Mat> NetworkInterpolator::inbetweens(const cv::Mat &first, const cv::Mat &second, int factor,
-                                                     const DrawingsAround &around)
+AlignedPair NetworkInterpolator::networkInputs(MotionAligner &aligner, const NetworkConfig &config, const cv::Mat &first,
+                                               const cv::Mat &second, const DrawingsAround &around)
+{
+    if (config.eraseOnly && aligner.mode() == DrawingMode::Scan) {
+        MovedPair pair = aligner.lineArtPairsAt(first, second, {0.5}, around).front();
+        return {std::move(pair.nearer), std::move(pair.farther)};
+    }
+    return aligner.alignTowardMiddle(first, second);
+}
+
+bool NetworkInterpolator::baseIsMotion(const NetworkConfig &config, DrawingMode mode)
 {
     // The motion alone is the base the preset corrects: the first moved
     // drawing for line art, the mean of both for cels. A model whose base
     // is the other one (trained before line art was moved forward) keeps
     // the order of SPEC.md §5.
-    const bool baseIsMotion = m_net->config().residualFromFirst == (m_aligner && m_aligner->mode() == DrawingMode::Scan);
-    if (m_aligner && !m_options.applyNetwork && baseIsMotion)
+    return config.residualFromFirst == (mode == DrawingMode::Scan);
+}
+
+cv::Mat NetworkInterpolator::halfwayWithoutCorrection(MotionAligner &aligner, const NetworkConfig &config, const cv::Mat &first,
+                                                      const cv::Mat &second, const DrawingsAround &around)
+{
+    if (baseIsMotion(config, aligner.mode()))
+        return aligner.inbetweensAt(first, second, {0.5}, around).front();
+    const AlignedPair inputs = aligner.alignTowardMiddle(first, second);
+    return residualBase(config, inputs.first, inputs.second);
+}
+
+cv::Mat NetworkInterpolator::interpolate(const cv::Mat &first, const cv::Mat &second)
+{
+    // Without an aligner the drawings are moved already (the trainer's check).
+    if (!m_aligner)
+        return corrected(first, second);
+    if (!m_options.applyNetwork)
+        return halfwayWithoutCorrection(*m_aligner, m_net->config(), first, second, {});
+    const AlignedPair inputs = networkInputs(*m_aligner, m_net->config(), first, second, {});
+    return corrected(inputs.first, inputs.second);
+}
+
+std::vector<cv::Mat> NetworkInterpolator::inbetweens(const cv::Mat &first, const cv::Mat &second, int factor,
+                                                     const DrawingsAround &around)
+{
+    if (m_aligner && !m_options.applyNetwork && baseIsMotion(m_net->config(), m_aligner->mode()))
         return m_aligner->inbetweensAt(first, second, inbetweenFractions(factor), around);
+    if (erasesMotion()) {
+        std::vector<cv::Mat> frames;
+        for (const MovedPair &pair : m_aligner->lineArtPairsAt(first, second, inbetweenFractions(factor), around))
+            frames.push_back(corrected(pair.nearer, pair.farther));
+        return frames;
+    }
     return Interpolator::inbetweens(first, second, factor);
 }
 

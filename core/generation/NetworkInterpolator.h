@@ -31,17 +31,24 @@ struct InferenceOptions {
     }
 };
 
-// Corrected gray at or above which an erase-only correction
-// (NetworkConfig::eraseOnly) turns a pixel of ink to paper.
+// An erase-only correction (NetworkConfig::eraseOnly) turns a pixel of ink
+// to paper where the corrected gray is at least kEraseLevel and at least
+// kEraseLift lighter than the ink was. Without the lift the faint edge of
+// every line (gray 0.9–0.99, line at the metrics' threshold) went even where
+// the network left it as it was: on synfig_eye_blink_ink, erasing from the
+// arcs' frames, CD 18.36 against 17.35 for the motion alone, and 17.08 with
+// a lift of 0.05 (docs/quality.md, "The correction erases only").
 constexpr float kEraseLevel = 0.9f;
+constexpr float kEraseLift = 0.05f;
 
-// `base` (the first moved drawing) with its ink (gray below the metrics'
-// 0.99 line threshold) turned to white where `corrected` is at least
-// kEraseLevel; every other pixel is base's. Both CV_32FC3 of one size; gray
-// as the metrics take it (0.299 R + 0.587 G + 0.114 B).
+// `base` (the moved drawing the correction is of) with its ink (gray below
+// the metrics' 0.99 line threshold) turned to white where `corrected` says
+// so (kEraseLevel, kEraseLift); every other pixel is base's. Both CV_32FC3
+// of one size; gray as the metrics take it (0.299 R + 0.587 G + 0.114 B).
 cv::Mat keepErasures(const cv::Mat &base, const cv::Mat &corrected);
 
 class MotionAligner;
+struct AlignedPair;
 
 class NetworkInterpolator : public Interpolator {
 public:
@@ -50,13 +57,27 @@ public:
     ~NetworkInterpolator() override;
 
     cv::Mat interpolate(const cv::Mat &first, const cv::Mat &second) override;
-    // SPEC.md §5's order while the network runs (on drawings moved straight,
-    // as it was trained; `around` is not read). With aligned inputs and the
-    // correction not used, the motion alone: each inbetween from the pair
-    // itself, along arcs where the model's motion has them, exactly as
-    // MotionInterpolator makes it.
+    // With aligned inputs and the correction not used, the motion alone:
+    // each inbetween from the pair itself, along arcs where the model's
+    // motion has them, exactly as MotionInterpolator makes it. With an
+    // erase-only correction, those same frames with the network's erasures:
+    // at each fraction it is run on the motion alone's drawing and the
+    // other drawing moved to the same place (MotionAligner::lineArtPairsAt).
+    // Otherwise SPEC.md §5's order, on drawings moved straight as the
+    // network was trained (`around` is not read).
     std::vector<cv::Mat> inbetweens(const cv::Mat &first, const cv::Mat &second, int factor,
                                     const DrawingsAround &around = {}) override;
+    // For the 1/2 frame of inbetweens(first, second, 2, around), with the
+    // network's settings `config` and the model's motion in `aligner`: the
+    // two moved drawings the network is run on (an erase-only correction's
+    // lineArtPairsAt pair, nearer first; otherwise alignTowardMiddle's), and
+    // the frame made without the correction. The trainer's check moves its
+    // held-out drawings with these once, and runs the network on them at
+    // each checkpoint (interpolate without an aligner).
+    static AlignedPair networkInputs(MotionAligner &aligner, const NetworkConfig &config, const cv::Mat &first,
+                                     const cv::Mat &second, const DrawingsAround &around);
+    static cv::Mat halfwayWithoutCorrection(MotionAligner &aligner, const NetworkConfig &config, const cv::Mat &first,
+                                            const cv::Mat &second, const DrawingsAround &around);
     std::string name() const override { return "model"; }
 
     // The network's base for already aligned drawings: the first one for a
@@ -64,6 +85,10 @@ public:
     static cv::Mat residualBase(const NetworkConfig &config, const cv::Mat &first, const cv::Mat &second);
 
 private:
+    // The base the correction is learnt on is the motion alone (see inbetweens).
+    static bool baseIsMotion(const NetworkConfig &config, DrawingMode mode);
+    bool erasesMotion() const;
+    cv::Mat corrected(const cv::Mat &first, const cv::Mat &second); // the network, erase rule and clean-up
     cv::Mat runPadded(const cv::Mat &first, const cv::Mat &second);
     cv::Mat runTiled(const cv::Mat &first, const cv::Mat &second);
     InbetweenNet m_net;

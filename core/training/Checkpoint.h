@@ -29,10 +29,11 @@ struct CheckpointInfo {
     std::vector<float> lossHistory; // one entry per logged interval
     // Residual networks on motion-aligned inputs only: whether the trained
     // correction makes inbetweens of the cut that it did not train on better
-    // than the aligned drawings it corrects, checked at each checkpoint
-    // (checkRefinement, Trainer.h). When it does not, or the cut is too
-    // short to hold triplets out, generation returns the aligned drawings
-    // (the network's base). Always true for the paper's presets.
+    // than the motion alone does, checked at each checkpoint
+    // (checkRefinement, Trainer.h; files written before 2026-12-20 were
+    // checked against the network's own input, moved straight). When it
+    // does not, or the cut is too short to hold triplets out, generation
+    // returns the motion alone. Always true for the paper's presets.
     bool refinementAccepted = true;
     int refinementTriplets = 0;  // held-out triplets the check ran on (0: none; older files: on training triplets)
     double refinementScore = -1; // the check's figures (chamfer ×1e5 or MSE), −1: not checked

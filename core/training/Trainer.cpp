@@ -107,13 +107,14 @@ private:
 
 int roundUp16(int v) { return (v + 15) / 16 * 16; }
 
-// The images the sampler draws from and its triplets. With aligned inputs
-// each motion triplet's two outer drawings are replaced by their halfway
-// warps toward each other (computed once here, appended after the drawings).
+// The images the sampler draws from and its triplets (of `triplets`, the
+// cut's own). With aligned inputs each motion triplet's two outer drawings
+// are replaced by their halfway warps toward each other (computed once
+// here, appended after the drawings).
 std::pair<std::shared_ptr<const std::vector<cv::Mat>>, std::vector<Triplet>>
-trainingImages(const std::shared_ptr<const std::vector<cv::Mat>> &drawings, const TrainingSettings &settings)
+trainingImages(const std::shared_ptr<const std::vector<cv::Mat>> &drawings, std::vector<Triplet> triplets,
+               const TrainingSettings &settings)
 {
-    std::vector<Triplet> triplets = paperTriplets(int(drawings->size()));
     if (!settings.alignInputs)
         return {drawings, triplets};
     auto images = std::make_shared<std::vector<cv::Mat>>(*drawings);
@@ -198,17 +199,39 @@ TripletSplit splitForRefinementCheck(const std::vector<Triplet> &triplets)
     return split;
 }
 
-RefinementCheck checkRefinement(InbetweenNet &net, const std::vector<cv::Mat> &images, const std::vector<Triplet> &heldOut,
-                                const TrainingSettings &settings, torch::Device device)
+std::vector<RefinementCase> refinementCases(const std::vector<cv::Mat> &drawings, const std::vector<Triplet> &heldOut,
+                                            const TrainingSettings &settings)
 {
     constexpr size_t kMaxChecked = 4;
-    RefinementCheck check;
+    std::vector<RefinementCase> cases;
     if (heldOut.empty())
+        return cases;
+    MotionAligner aligner(settings.mode, settings.motion);
+    const size_t n = std::min(kMaxChecked, heldOut.size());
+    for (size_t i = 0; i < n; ++i) {
+        const Triplet &t = heldOut[i * heldOut.size() / n];
+        const cv::Mat &first = drawings[size_t(t.first)], &second = drawings[size_t(t.last)];
+        DrawingsAround around;
+        if (t.first >= 2 && size_t(t.last) + 2 < drawings.size())
+            around = {drawings[size_t(t.first) - 2], drawings[size_t(t.last) + 2]};
+        RefinementCase c;
+        c.inputs = NetworkInterpolator::networkInputs(aligner, settings.network, first, second, around);
+        c.withoutCorrection = NetworkInterpolator::halfwayWithoutCorrection(aligner, settings.network, first, second, around);
+        c.target = drawings[size_t(t.middle)];
+        cases.push_back(std::move(c));
+    }
+    return cases;
+}
+
+RefinementCheck checkRefinement(InbetweenNet &net, const std::vector<RefinementCase> &cases, const TrainingSettings &settings,
+                                torch::Device device)
+{
+    RefinementCheck check;
+    if (cases.empty())
         return check;
     InferenceOptions options;
-    options.mode = settings.mode; // the images are aligned already
+    options.mode = settings.mode; // the cases are moved already
     NetworkInterpolator model(net, device, settings.precision, TilingSettings{}, options);
-    const size_t n = std::min(kMaxChecked, heldOut.size());
     auto score = [&](const cv::Mat &predicted, const cv::Mat &target) {
         if (settings.mode == DrawingMode::Scan)
             return chamferTerms(predicted, target, kLineThreshold).chamfer() * kChamferScale;
@@ -217,17 +240,15 @@ RefinementCheck checkRefinement(InbetweenNet &net, const std::vector<cv::Mat> &i
         return diff.dot(diff) / double(diff.total() * size_t(diff.channels()));
     };
     check.network = check.base = 0;
-    for (size_t i = 0; i < n; ++i) {
-        const Triplet &t = heldOut[i * heldOut.size() / n];
-        const cv::Mat &first = images[size_t(t.first)], &second = images[size_t(t.last)], &target = images[size_t(t.middle)];
-        cv::Mat predicted = model.interpolate(first, second);
+    for (const RefinementCase &c : cases) {
+        cv::Mat predicted = model.interpolate(c.inputs.first, c.inputs.second);
         cv::min(cv::max(predicted, 0.0), 1.0, predicted);
-        check.network += score(predicted, target);
-        check.base += score(NetworkInterpolator::residualBase(net->config(), first, second), target);
+        check.network += score(predicted, c.target);
+        check.base += score(c.withoutCorrection, c.target);
     }
-    check.triplets = int(n);
-    check.network /= double(n);
-    check.base /= double(n);
+    check.triplets = int(cases.size());
+    check.network /= double(cases.size());
+    check.base /= double(cases.size());
     check.accepted = check.network < check.base;
     net->train();
     return check;
@@ -320,11 +341,13 @@ Status runTraining(const TrainingRequest &request, TrainingControl &control, con
         aug.rotationProbability = settings.rotationProbability;
         aug.crop = cv::Size(std::min(roundUp16(settings.cropWidth), roundUp16(imageSize.width)),
                             std::min(roundUp16(settings.cropHeight), roundUp16(imageSize.height)));
-        const auto prepared = trainingImages(request.drawings, settings);
-        const std::shared_ptr<const std::vector<cv::Mat>> images = prepared.first;
+        const std::vector<Triplet> cutTriplets = paperTriplets(int(request.drawings->size()));
         const bool checksRefinement = settings.alignInputs && settings.network.residual;
-        const TripletSplit split = checksRefinement ? splitForRefinementCheck(prepared.second) : TripletSplit{prepared.second, {}};
-        const std::vector<Triplet> &triplets = split.training;
+        const TripletSplit split = checksRefinement ? splitForRefinementCheck(cutTriplets) : TripletSplit{cutTriplets, {}};
+        const auto prepared = trainingImages(request.drawings, split.training, settings);
+        const std::shared_ptr<const std::vector<cv::Mat>> images = prepared.first;
+        const std::vector<Triplet> &triplets = prepared.second;
+        const std::vector<RefinementCase> checkCases = refinementCases(*request.drawings, split.heldOut, settings);
         if (checksRefinement && split.heldOut.empty() && !resumeFrom)
             note(TrainerText::tr("This cut has too few drawings to check the network's correction on drawings it did not learn; "
                                  "generation will use the aligned drawings"));
@@ -380,7 +403,7 @@ Status runTraining(const TrainingRequest &request, TrainingControl &control, con
                 return Status::success();
             info.trainedSeconds = trainedBefore + elapsed();
             if (checksRefinement) {
-                const RefinementCheck check = checkRefinement(net, *images, split.heldOut, settings, request.device);
+                const RefinementCheck check = checkRefinement(net, checkCases, settings, request.device);
                 info.refinementAccepted = check.accepted;
                 info.refinementTriplets = check.triplets;
                 info.refinementScore = check.network;

@@ -89,24 +89,39 @@ private:
 // because of a limit or a request, an error status otherwise.
 Status runTraining(const TrainingRequest &request, TrainingControl &control, const TrainingCallbacks &callbacks);
 
-// The refinement check (CheckpointInfo::refinementAccepted): the network's
-// output against its own base on triplets of the cut held out of training,
-// whole drawings without augmentation, scored as inbetweens are judged:
-// chamfer distance at the line threshold for line art, squared error for
-// cels. Held out, because on the triplets it trains on a correction always
-// looks better than it is: a squared error falls there while real
-// inbetweens get worse (measured on colour cuts, docs/quality.md). A cut
-// too short to spare triplets (fewer than kMinTripletsForHeldOutCheck
-// motion triplets) cannot show that the correction generalises, and gets
-// the aligned drawings. `images` and `heldOut` are aligned already, as the
-// sampler's images.
+// The refinement check (CheckpointInfo::refinementAccepted): on triplets
+// of the cut held out of training, whole drawings without augmentation,
+// the 1/2 frame generation makes with the correction against the one it
+// makes without it (the motion alone, along arcs where the model's motion
+// has them), scored as inbetweens are judged: chamfer distance at the line
+// threshold for line art, squared error for cels. Held out, because on the
+// triplets it trains on a correction always looks better than it is: a
+// squared error falls there while real inbetweens get worse (measured on
+// colour cuts, docs/quality.md). A cut too short to spare triplets (fewer
+// than kMinTripletsForHeldOutCheck motion triplets) cannot show that the
+// correction generalises, and gets the motion alone.
 struct RefinementCheck {
     bool accepted = false;          // checked on held-out triplets and network < base
     int triplets = 0;               // held-out triplets checked on
     double network = -1, base = -1; // mean scores, lower is better; −1: not checked
 };
-RefinementCheck checkRefinement(InbetweenNet &net, const std::vector<cv::Mat> &images, const std::vector<Triplet> &heldOut,
-                                const TrainingSettings &settings, torch::Device device);
+
+// One held-out triplet as the check sees it, moved once before training
+// (NetworkInterpolator::networkInputs and halfwayWithoutCorrection).
+struct RefinementCase {
+    AlignedPair inputs;        // what the network is run on
+    cv::Mat withoutCorrection; // the 1/2 frame without the correction
+    cv::Mat target;            // the drawing really between
+};
+
+// Up to four of `heldOut` (the cut's own triplets, paperTriplets, in
+// drawing indices), spread over them, moved as generation moves them: a
+// triplet with two more drawings on each side moves along the arcs through
+// them (the inbetween's neighbours at the triplet's spacing).
+std::vector<RefinementCase> refinementCases(const std::vector<cv::Mat> &drawings, const std::vector<Triplet> &heldOut,
+                                            const TrainingSettings &settings);
+RefinementCheck checkRefinement(InbetweenNet &net, const std::vector<RefinementCase> &cases, const TrainingSettings &settings,
+                                torch::Device device);
 
 // Which of a cut's triplets (paperTriplets) the refinement check holds out
 // of training: every fourth motion triplet, starting with the third, when

@@ -2,6 +2,7 @@
 // checkpoints are atomic and damaged ones are rejected.
 #include "TestSupport.h"
 #include "generation/MotionAlignment.h"
+#include "generation/MotionInterpolator.h"
 #include "generation/NetworkInterpolator.h"
 #include "generation/PixelGrid.h"
 #include "training/Checkpoint.h"
@@ -277,13 +278,14 @@ private Q_SLOTS:
     }
 
     // The refinement check keeps the network only where it beats its base.
-    // Cels (squared error): the target is grey 0.5, both aligned drawings
-    // white, so the base (their mean) is off by 0.5 everywhere (MSE 0.25);
-    // a network whose output bias is −0.5 returns exactly the target and
-    // must be accepted. Line art (chamfer): the base is already the target
-    // (one dark dot); an output bias of −0.3 turns all paper to grey 0.7,
-    // "line" at the 0.99 threshold, and must be rejected; an untrained
-    // network returns the base itself, a tie, which keeps the base too.
+    // Cels (squared error): the target is grey 0.5, both moved drawings
+    // white and so is the frame made without the correction (MSE 0.25); a
+    // network whose output bias is −0.5 returns exactly the target and must
+    // be accepted. Line art (chamfer): the frame without the correction is
+    // already the target (one dark dot); an output bias of −0.3 turns all
+    // paper to grey 0.7, "line" at the 0.99 threshold, and must be
+    // rejected; an untrained network returns its first input, here that
+    // same frame, a tie, which keeps the motion alone too.
     void refinementCheckKeepsOnlyImprovements()
     {
         TrainingSettings s = *presetSettings("aligned");
@@ -292,7 +294,8 @@ private Q_SLOTS:
         const cv::Mat grey(32, 32, CV_32FC3, cv::Scalar::all(0.5));
         cv::Mat dot = white.clone();
         dot.at<cv::Vec3f>(16, 16) = cv::Vec3f(0, 0, 0);
-        const std::vector<Triplet> triplets{{0, 1, 2}}; // first, target, last
+        const std::vector<RefinementCase> celCase{{{white, white}, white, grey}};
+        const std::vector<RefinementCase> lineCase{{{dot, white}, dot, dot}};
 
         auto withOutputBias = [](const NetworkConfig &config, float bias) {
             InbetweenNet net(config);
@@ -306,7 +309,7 @@ private Q_SLOTS:
             s.mode = DrawingMode::Cel;
             s.network.residualFromFirst = false;
             InbetweenNet net = withOutputBias(s.network, -0.5f);
-            const RefinementCheck c = checkRefinement(net, {white, grey, white}, triplets, s, torch::kCPU);
+            const RefinementCheck c = checkRefinement(net, celCase, s, torch::kCPU);
             QVERIFY2(c.accepted, qPrintable(QStringLiteral("%1 vs %2").arg(c.network).arg(c.base)));
             QVERIFY(std::abs(c.base - 0.25) < 1e-6);
             QVERIFY(c.network < 1e-10);
@@ -315,38 +318,96 @@ private Q_SLOTS:
         s.network.residualFromFirst = true;
         {
             InbetweenNet net = withOutputBias(s.network, -0.3f);
-            const RefinementCheck c = checkRefinement(net, {dot, dot, white}, triplets, s, torch::kCPU);
+            const RefinementCheck c = checkRefinement(net, lineCase, s, torch::kCPU);
             QCOMPARE(c.base, 0.0);
             QVERIFY(c.network > 0.0);
             QVERIFY(!c.accepted);
         }
         {
             InbetweenNet untrained(s.network);
-            const RefinementCheck c = checkRefinement(untrained, {dot, dot, white}, triplets, s, torch::kCPU);
+            const RefinementCheck c = checkRefinement(untrained, lineCase, s, torch::kCPU);
             QCOMPARE(c.network, c.base);
             QVERIFY(!c.accepted);
         }
         {
+            // The frame without the correction, not the network's input,
+            // is what it must beat: here a target the input already is.
+            InbetweenNet untrained(s.network);
+            const RefinementCheck c = checkRefinement(untrained, {{{dot, white}, white, dot}}, s, torch::kCPU);
+            QVERIFY(c.base > 0.0);
+            QCOMPARE(c.network, 0.0);
+            QVERIFY(c.accepted);
+        }
+        {
             // Nothing held out: nothing shows the correction generalises.
             InbetweenNet net = withOutputBias(s.network, -0.5f);
-            const RefinementCheck c = checkRefinement(net, {white, grey, white}, {}, s, torch::kCPU);
+            const RefinementCheck c = checkRefinement(net, {}, s, torch::kCPU);
             QVERIFY(!c.accepted);
             QCOMPARE(c.triplets, 0);
         }
     }
 
+    // The check's held-out triplets are moved as generation moves them: the
+    // frame it must beat is the motion alone's 1/2 frame, along the arcs
+    // through the drawings two before and two after where the cut has them
+    // (a ring that slows down: the arcs' frame differs from the straight
+    // one), straight where it does not; an erase-only correction is run on
+    // that very frame and the other drawing moved to the same place, a cel
+    // correction on the pair moved straight, as it was trained.
+    void refinementCasesAreMovedAsGenerationMovesThem()
+    {
+        std::vector<cv::Mat> cut;
+        for (double x : {40, 62, 80, 94, 104, 110, 112}) {
+            cv::Mat m(96, 192, CV_32FC3, cv::Scalar::all(1.0));
+            cv::circle(m, cv::Point(int(x), 48), 20, cv::Scalar::all(0.0), 2, cv::LINE_AA);
+            cut.push_back(m);
+        }
+        const std::vector<Triplet> heldOut{{0, 1, 2}, {2, 3, 4}};
+        for (DrawingMode mode : {DrawingMode::Scan, DrawingMode::Cel}) {
+            TrainingSettings s = *presetSettings("aligned");
+            s.mode = mode;
+            s.motion.arcs = true;
+            s.network.residualFromFirst = s.network.eraseOnly = mode == DrawingMode::Scan;
+            const std::vector<RefinementCase> cases = refinementCases(cut, heldOut, s);
+            QCOMPARE(cases.size(), size_t(2));
+            MotionInterpolator motion(mode, s.motion);
+            const cv::Mat alongArcs = motion.inbetweens(cut[2], cut[4], 2, DrawingsAround{cut[0], cut[6]}).front();
+            const cv::Mat straight = motion.inbetweens(cut[2], cut[4], 2).front();
+            QVERIFY(cv::norm(alongArcs, straight, cv::NORM_INF) > 0.1);
+            QCOMPARE(cv::norm(cases[1].withoutCorrection, alongArcs, cv::NORM_INF), 0.0);
+            QCOMPARE(cv::norm(cases[0].withoutCorrection, motion.inbetweens(cut[0], cut[2], 2).front(), cv::NORM_INF), 0.0);
+            QCOMPARE(cv::norm(cases[1].target, cut[3], cv::NORM_INF), 0.0);
+            MotionAligner aligner(mode, s.motion);
+            if (mode == DrawingMode::Scan) {
+                QCOMPARE(cv::norm(cases[1].inputs.first, alongArcs, cv::NORM_INF), 0.0);
+                const MovedPair pair = aligner.lineArtPairsAt(cut[2], cut[4], {0.5}, DrawingsAround{cut[0], cut[6]}).front();
+                QCOMPARE(cv::norm(cases[1].inputs.second, pair.farther, cv::NORM_INF), 0.0);
+            } else {
+                const AlignedPair pair = aligner.alignTowardMiddle(cut[2], cut[4]);
+                QCOMPARE(cv::norm(cases[1].inputs.first, pair.first, cv::NORM_INF), 0.0);
+                QCOMPARE(cv::norm(cases[1].inputs.second, pair.second, cv::NORM_INF), 0.0);
+            }
+        }
+    }
+
     // keepErasures by hand: ink becomes paper only where the corrected gray
-    // reaches kEraseLevel (0.9); paper and what the metrics count as paper
-    // (gray ≥ 0.99) stay as they are whatever the correction says.
+    // reaches kEraseLevel (0.9) and is kEraseLift (0.05) lighter than the
+    // ink; paper and what the metrics count as paper (gray ≥ 0.99) stay as
+    // they are whatever the correction says.
     void erasuresAreKeptAndNothingElse()
     {
+        // The last two: a line's faint edge (gray 0.93) lifted by 0.03
+        // stays, lifted by 0.06 goes.
         const std::vector<cv::Vec3f> base{{0.2f, 0.2f, 0.2f}, {0.2f, 0.2f, 0.2f}, {1, 1, 1},
-                                          {0.995f, 0.995f, 0.995f}, {0.9f, 0.1f, 0.1f}, {0.2f, 0.2f, 0.2f}};
+                                          {0.995f, 0.995f, 0.995f}, {0.9f, 0.1f, 0.1f}, {0.2f, 0.2f, 0.2f},
+                                          {0.93f, 0.93f, 0.93f}, {0.93f, 0.93f, 0.93f}};
         // gray of the red ink: 0.299·0.9 + 0.587·0.1 + 0.114·0.1 = 0.3398
         const std::vector<cv::Vec3f> corrected{{0.95f, 0.95f, 0.95f}, {0.85f, 0.85f, 0.85f}, {0.3f, 0.3f, 0.3f},
-                                               {0.95f, 0.95f, 0.95f}, {0.92f, 0.92f, 0.92f}, {0.9f, 0.9f, 0.9f}};
+                                               {0.95f, 0.95f, 0.95f}, {0.92f, 0.92f, 0.92f}, {0.9f, 0.9f, 0.9f},
+                                               {0.96f, 0.96f, 0.96f}, {0.99f, 0.99f, 0.99f}};
         const std::vector<cv::Vec3f> expected{{1, 1, 1}, {0.2f, 0.2f, 0.2f}, {1, 1, 1},
-                                              {0.995f, 0.995f, 0.995f}, {1, 1, 1}, {1, 1, 1}};
+                                              {0.995f, 0.995f, 0.995f}, {1, 1, 1}, {1, 1, 1},
+                                              {0.93f, 0.93f, 0.93f}, {1, 1, 1}};
         cv::Mat b(1, int(base.size()), CV_32FC3), c(1, int(base.size()), CV_32FC3);
         for (int i = 0; i < b.cols; ++i) {
             b.at<cv::Vec3f>(0, i) = base[size_t(i)];
@@ -386,6 +447,50 @@ private Q_SLOTS:
         QVERIFY(std::abs(run(false, -0.3f).at<cv::Vec3f>(2, 2)[0] - 0.7f) < 1e-5); // a free correction greys paper
         QCOMPARE(cv::norm(run(true, -0.3f), dot, cv::NORM_INF), 0.0);
         QCOMPARE(cv::norm(run(true, 0.95f), white, cv::NORM_INF), 0.0);
+    }
+
+    // With an erase-only correction in use, generation keeps the motion
+    // alone's frames and only erases from them: at ×4 each of the 1/4, 1/2
+    // and 3/4 frames is made from the pair itself along the arcs through
+    // the drawings around, as MotionInterpolator makes it (not from a
+    // generated 1/2 frame, SPEC.md §5's order), and the network runs on
+    // each (an output that erases nothing leaves them exactly; one that
+    // erases everything leaves paper).
+    void eraseOnlyCorrectionKeepsTheMotionsFrames()
+    {
+        std::vector<cv::Mat> cut;
+        for (double x : {40, 62, 80, 94, 104, 110, 112}) {
+            cv::Mat m(96, 192, CV_32FC3, cv::Scalar::all(1.0));
+            cv::circle(m, cv::Point(int(x), 48), 20, cv::Scalar::all(0.0), 2, cv::LINE_AA);
+            cut.push_back(m);
+        }
+        TrainingSettings s = *presetSettings("aligned");
+        s.mode = DrawingMode::Scan;
+        s.motion.arcs = true;
+        s.network.shape.width = 0.125;
+        s.network.residualFromFirst = s.network.eraseOnly = true;
+        const DrawingsAround around{cut[0], cut[6]};
+        const std::vector<cv::Mat> motion = MotionInterpolator(DrawingMode::Scan, s.motion).inbetweens(cut[2], cut[4], 4, around);
+        const std::vector<cv::Mat> straight = MotionInterpolator(DrawingMode::Scan, s.motion).inbetweens(cut[2], cut[4], 4);
+        QVERIFY(cv::norm(motion[1], straight[1], cv::NORM_INF) > 0.1);
+        for (float bias : {-0.5f, 0.95f}) {
+            InbetweenNet net(s.network);
+            {
+                torch::NoGradGuard noGrad;
+                for (auto &p : net->named_parameters())
+                    if (p.key() == "high28.bias")
+                        p.value().fill_(bias);
+            }
+            NetworkInterpolator model(net, torch::kCPU, Precision::Float32, TilingSettings{}, InferenceOptions::from(s, true));
+            const std::vector<cv::Mat> frames = model.inbetweens(cut[2], cut[4], 4, around);
+            QCOMPARE(frames.size(), size_t(3));
+            for (size_t k = 0; k < 3; ++k) {
+                const cv::Mat expected = bias < 0 ? motion[k] : cv::Mat(motion[k].size(), CV_32FC3, cv::Scalar::all(1.0));
+                QCOMPARE(cv::norm(frames[k], expected, cv::NORM_INF), 0.0);
+            }
+            if (bias < 0)
+                QCOMPARE(cv::norm(model.interpolate(cut[2], cut[4]), straight[1], cv::NORM_INF), 0.0);
+        }
     }
 
     // The trainer makes the aligned preset's line-art correction erase-only
