@@ -419,7 +419,8 @@ Status runTraining(const TrainingRequest &request, TrainingControl &control, con
             return s;
         };
         // The preview shows what Generate would make of the pair: a sprite's
-        // inbetween on its own pixel grid, as PixelGrid.h puts it there.
+        // inbetween on its own pixel grid, as PixelGrid.h puts it there, and
+        // of an erase-only correction only its erasures.
         const int previewBlock = settings.alignInputs && settings.mode == DrawingMode::Cel ? pixelBlockSize(*request.drawings) : 1;
         auto preview = [&]() {
             torch::NoGradGuard noGrad;
@@ -430,7 +431,9 @@ Status runTraining(const TrainingRequest &request, TrainingControl &control, con
             PrecisionScope precisionScope(settings.precision, request.device);
             const NetOutput out = net->forward(toTensor(a).to(request.device), toTensor(b).to(request.device));
             net->train();
-            const cv::Mat predicted = cropTo(toMat(out.high), imageSize);
+            cv::Mat predicted = cropTo(toMat(out.high.to(torch::kFloat32)), imageSize);
+            if (settings.network.eraseOnly)
+                predicted = keepErasures(cropTo(a, imageSize), predicted);
             callbacks.onPreview(info.iteration, previewBlock > 1 ? averageOverBlocks(predicted, previewBlock) : predicted);
         };
 

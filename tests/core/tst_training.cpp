@@ -664,6 +664,36 @@ private Q_SLOTS:
         QVERIFY(cv::norm(paper, averageOverBlocks(paper, 4), cv::NORM_INF) > 1e-3);
     }
 
+    // An erase-only correction's preview is what generation would make of
+    // the pair: the first drawing moved, with some of its ink turned to
+    // paper and nothing else changed (not the network's grey output).
+    void erasingPreviewOnlyErases()
+    {
+        const std::vector<cv::Mat> drawings = test::movingDisc({48, 48}, 4, 3, 5);
+        TrainingRequest r;
+        r.drawings = std::make_shared<const std::vector<cv::Mat>>(drawings);
+        r.settings = *presetSettings("aligned");
+        r.settings.mode = DrawingMode::Scan;
+        r.settings.network.shape.width = 0.125;
+        r.settings.cropWidth = r.settings.cropHeight = 48;
+        r.settings.batchSize = 2;
+        r.targetIterations = 2;
+        r.previewIntervalSeconds = 1e-9;
+        cv::Mat preview;
+        TrainingCallbacks cb;
+        cb.onPreview = [&](int64_t, const cv::Mat &image) { preview = image.clone(); };
+        TrainingControl control;
+        const Status s = runTraining(r, control, cb);
+        QVERIFY2(s.ok(), s.message.c_str());
+        QVERIFY(!preview.empty());
+        const cv::Mat moved = MotionAligner(DrawingMode::Scan, r.settings.motion).alignTowardMiddle(drawings[0], drawings[2]).first;
+        for (int y = 0; y < preview.rows; ++y)
+            for (int x = 0; x < preview.cols; ++x) {
+                const cv::Vec3f p = preview.at<cv::Vec3f>(y, x);
+                QVERIFY2(p == moved.at<cv::Vec3f>(y, x) || p == cv::Vec3f(1, 1, 1), qPrintable(QStringLiteral("pixel %1, %2").arg(x).arg(y)));
+            }
+    }
+
     void motionWarpShareIsStored()
     {
         TrainingSettings settings = *presetSettings("aligned");
