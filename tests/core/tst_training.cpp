@@ -58,6 +58,29 @@ std::map<std::string, torch::Tensor> optimizerState(const fs::path &model)
     }
     return out;
 }
+// A ring outline that slows down (x = 40, 62, 80, 94, 104, 110, 112): the
+// arcs through a pair's neighbours differ from the straight line.
+std::vector<cv::Mat> slowingRing()
+{
+    std::vector<cv::Mat> cut;
+    for (double x : {40, 62, 80, 94, 104, 110, 112}) {
+        cv::Mat m(96, 192, CV_32FC3, cv::Scalar::all(1.0));
+        cv::circle(m, cv::Point(int(x), 48), 20, cv::Scalar::all(0.0), 2, cv::LINE_AA);
+        cut.push_back(m);
+    }
+    return cut;
+}
+// A network whose output is its base shifted by `bias` (the output layer's
+// bias; the output layers start at zero).
+InbetweenNet withOutputBias(const NetworkConfig &config, float bias)
+{
+    InbetweenNet net(config);
+    torch::NoGradGuard noGrad;
+    for (auto &p : net->named_parameters())
+        if (p.key() == "high28.bias")
+            p.value().fill_(bias);
+    return net;
+}
 } // namespace
 
 class TestTraining : public QObject {
@@ -297,14 +320,6 @@ private Q_SLOTS:
         const std::vector<RefinementCase> celCase{{{white, white}, white, grey}};
         const std::vector<RefinementCase> lineCase{{{dot, white}, dot, dot}};
 
-        auto withOutputBias = [](const NetworkConfig &config, float bias) {
-            InbetweenNet net(config);
-            torch::NoGradGuard noGrad;
-            for (auto &p : net->named_parameters())
-                if (p.key() == "high28.bias")
-                    p.value().fill_(bias);
-            return net;
-        };
         {
             s.mode = DrawingMode::Cel;
             s.network.residualFromFirst = false;
@@ -356,12 +371,7 @@ private Q_SLOTS:
     // correction on the pair moved straight, as it was trained.
     void refinementCasesAreMovedAsGenerationMovesThem()
     {
-        std::vector<cv::Mat> cut;
-        for (double x : {40, 62, 80, 94, 104, 110, 112}) {
-            cv::Mat m(96, 192, CV_32FC3, cv::Scalar::all(1.0));
-            cv::circle(m, cv::Point(int(x), 48), 20, cv::Scalar::all(0.0), 2, cv::LINE_AA);
-            cut.push_back(m);
-        }
+        const std::vector<cv::Mat> cut = slowingRing();
         const std::vector<Triplet> heldOut{{0, 1, 2}, {2, 3, 4}};
         for (DrawingMode mode : {DrawingMode::Scan, DrawingMode::Cel}) {
             TrainingSettings s = *presetSettings("aligned");
@@ -434,11 +444,7 @@ private Q_SLOTS:
         auto run = [&](bool eraseOnly, float bias) {
             NetworkConfig config = s.network;
             config.eraseOnly = eraseOnly;
-            InbetweenNet net(config);
-            torch::NoGradGuard noGrad;
-            for (auto &p : net->named_parameters())
-                if (p.key() == "high28.bias")
-                    p.value().fill_(bias);
+            InbetweenNet net = withOutputBias(config, bias);
             InferenceOptions options; // inputs aligned already, as in the refinement check
             options.mode = DrawingMode::Scan;
             NetworkInterpolator model(net, torch::kCPU, Precision::Float32, TilingSettings{}, options);
@@ -458,12 +464,7 @@ private Q_SLOTS:
     // erases everything leaves paper).
     void eraseOnlyCorrectionKeepsTheMotionsFrames()
     {
-        std::vector<cv::Mat> cut;
-        for (double x : {40, 62, 80, 94, 104, 110, 112}) {
-            cv::Mat m(96, 192, CV_32FC3, cv::Scalar::all(1.0));
-            cv::circle(m, cv::Point(int(x), 48), 20, cv::Scalar::all(0.0), 2, cv::LINE_AA);
-            cut.push_back(m);
-        }
+        const std::vector<cv::Mat> cut = slowingRing();
         TrainingSettings s = *presetSettings("aligned");
         s.mode = DrawingMode::Scan;
         s.motion.arcs = true;
@@ -474,13 +475,7 @@ private Q_SLOTS:
         const std::vector<cv::Mat> straight = MotionInterpolator(DrawingMode::Scan, s.motion).inbetweens(cut[2], cut[4], 4);
         QVERIFY(cv::norm(motion[1], straight[1], cv::NORM_INF) > 0.1);
         for (float bias : {-0.5f, 0.95f}) {
-            InbetweenNet net(s.network);
-            {
-                torch::NoGradGuard noGrad;
-                for (auto &p : net->named_parameters())
-                    if (p.key() == "high28.bias")
-                        p.value().fill_(bias);
-            }
+            InbetweenNet net = withOutputBias(s.network, bias);
             NetworkInterpolator model(net, torch::kCPU, Precision::Float32, TilingSettings{}, InferenceOptions::from(s, true));
             const std::vector<cv::Mat> frames = model.inbetweens(cut[2], cut[4], 4, around);
             QCOMPARE(frames.size(), size_t(3));
