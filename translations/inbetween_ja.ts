@@ -1776,8 +1776,8 @@ Run &apos;inbetween COMMAND --help&apos; for the options of a command.</source>
         <translation>このカットの動き：%1（カット自身の動画から選択）</translation>
     </message>
     <message>
-        <source>This cut has too few drawings to check the network&apos;s correction on drawings it did not learn; generation will use the aligned drawings</source>
-        <translation>このカットは絵の枚数が少なく、学習していない絵でネットワークの補正を確認できません。生成には位置合わせした絵を使います</translation>
+        <source>This cut has too few drawings to check the network&apos;s correction on drawings it did not learn; inbetweens come from the drawings moved along the motion</source>
+        <translation>このカットは絵の枚数が少なく、学習していない絵でネットワークの補正を確認できません。中割りは、動きに沿って移動した絵から作ります</translation>
     </message>
     <message>
         <source>width %1</source>

@@ -54,12 +54,13 @@ cv::Mat featherMask(cv::Size size, int margin, bool left, bool top, bool right, 
 
 NetworkInterpolator::~NetworkInterpolator() = default;
 
-cv::Mat keepErasures(const cv::Mat &base, const cv::Mat &corrected)
+cv::Mat keepErasures(const cv::Mat &base, const cv::Mat &other, const cv::Mat &corrected)
 {
-    CV_Assert(base.type() == CV_32FC3 && corrected.type() == CV_32FC3 && base.size() == corrected.size());
-    const cv::Mat baseGray = grayOf(base), correctedGray = grayOf(corrected);
-    const cv::Mat erased =
-        (baseGray < kLineThreshold) & (correctedGray >= kEraseLevel) & (correctedGray - baseGray >= kEraseLift);
+    CV_Assert(base.type() == CV_32FC3 && other.type() == CV_32FC3 && corrected.type() == CV_32FC3 && base.size() == other.size() &&
+              base.size() == corrected.size());
+    const cv::Mat baseGray = grayOf(base), otherGray = grayOf(other), correctedGray = grayOf(corrected);
+    const cv::Mat erased = (baseGray < kLineThreshold) & (otherGray >= kLineThreshold) & (correctedGray >= kEraseLevel) &
+                           (correctedGray - baseGray >= kEraseLift);
     cv::Mat out = base.clone();
     out.setTo(cv::Scalar::all(1.0), erased);
     return out;
@@ -83,7 +84,7 @@ cv::Mat NetworkInterpolator::corrected(const cv::Mat &first, const cv::Mat &seco
 {
     cv::Mat out = runTiled(first, second);
     if (m_net->config().eraseOnly)
-        out = keepErasures(residualBase(m_net->config(), first, second), out);
+        out = keepErasures(residualBase(m_net->config(), first, second), second, out);
     if (m_options.cleanOutput && m_options.mode == DrawingMode::Scan)
         out = cleanLineArt(out);
     return out;

@@ -41,11 +41,20 @@ struct InferenceOptions {
 constexpr float kEraseLevel = 0.9f;
 constexpr float kEraseLift = 0.05f;
 
+// Ink is erased only where `other`, the pair's other drawing moved to the
+// same place, has paper: a pixel both drawings put ink on is the motion's
+// surest, and the network, trained on the cut's triplets (twice the motion
+// of an inbetween), erased such ink from synfig_eye_open_ink's nearly
+// right frames (CD 1.24 against 1.062 for the motion alone; 1.047 with
+// this rule, and the blink's gain kept: docs/quality.md, "Ink both
+// drawings agree on").
+//
 // `base` (the moved drawing the correction is of) with its ink (gray below
 // the metrics' 0.99 line threshold) turned to white where `corrected` says
-// so (kEraseLevel, kEraseLift); every other pixel is base's. Both CV_32FC3
-// of one size; gray as the metrics take it (0.299 R + 0.587 G + 0.114 B).
-cv::Mat keepErasures(const cv::Mat &base, const cv::Mat &corrected);
+// so (kEraseLevel, kEraseLift) and `other` is paper; every other pixel is
+// base's. All CV_32FC3 of one size; gray as the metrics take it
+// (0.299 R + 0.587 G + 0.114 B).
+cv::Mat keepErasures(const cv::Mat &base, const cv::Mat &other, const cv::Mat &corrected);
 
 class MotionAligner;
 struct AlignedPair;

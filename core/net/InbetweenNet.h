@@ -30,11 +30,12 @@ struct NetworkConfig {
     bool residualFromFirst = false;
     // With `residualFromFirst` on line art: the correction may only erase.
     // Where the first moved drawing has ink (gray below the 0.99 line
-    // threshold) and the corrected value is at least kEraseLevel
-    // (generation/NetworkInterpolator.h), the pixel becomes paper; every
-    // other pixel keeps the moved drawing's value. The network is trained
-    // as before (SPEC.md's loss on its whole output); only its use is
-    // restricted. Its free output hedged between line and paper where it
+    // threshold), the second has paper and the corrected value is at least
+    // kEraseLevel (keepErasures, generation/NetworkInterpolator.h), the
+    // pixel becomes paper; every other pixel keeps the moved drawing's
+    // value. The network is trained on that decision (eraseLoss,
+    // training/Loss.h: SPEC.md's squared error weighted on the first
+    // input's ink, not the target's). Its free output hedged between line and paper where it
     // was unsure, and the grey it drew there counts as line at the 0.99
     // threshold: the refinement check rejected it on every line-art cut.
     // Restricted to erasing misplaced ink (knots where the flow folds,

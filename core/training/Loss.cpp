@@ -1,4 +1,5 @@
 #include "training/Loss.h"
+#include "evaluation/Metrics.h"
 #include "net/InbetweenNet.h"
 
 namespace ib {
@@ -51,6 +52,37 @@ torch::Tensor inbetweenLoss(const torch::Tensor &high, const torch::Tensor &low,
     const torch::Tensor lossHigh = weightedMse(high, target, weightsHigh);
     const torch::Tensor lossLow = weightedMse(low, targetLow, weightsLow);
     return 0.5 * (lossHigh + lossLow);
+}
+
+torch::Tensor eraseWeights(const torch::Tensor &base)
+{
+    using torch::indexing::Slice;
+    // The gray of grayOf (Metrics.h), as keepErasures measures it.
+    const torch::Tensor gray = 0.299 * base.index({Slice(), Slice(0, 1)}) + 0.587 * base.index({Slice(), Slice(1, 2)}) +
+                               0.114 * base.index({Slice(), Slice(2, 3)});
+    return torch::where(gray < kLineThreshold, torch::ones_like(gray), torch::full_like(gray, kMinLossWeight));
+}
+
+torch::Tensor eraseLoss(const torch::Tensor &high, const torch::Tensor &low, const torch::Tensor &target, const torch::Tensor &base)
+{
+    torch::Tensor weightsHigh, weightsLow, targetLow;
+    {
+        torch::NoGradGuard noGrad;
+        weightsHigh = eraseWeights(base);
+        targetLow = halfSize(target);
+        weightsLow = eraseWeights(halfSize(base));
+    }
+    const torch::Tensor lossHigh = weightedMse(high, target, weightsHigh);
+    const torch::Tensor lossLow = weightedMse(low, targetLow, weightsLow);
+    return 0.5 * (lossHigh + lossLow);
+}
+
+torch::Tensor trainingLoss(const NetworkConfig &network, DrawingMode mode, const NetOutput &output, const torch::Tensor &target,
+                           const torch::Tensor &first)
+{
+    const torch::Tensor high = output.high.to(torch::kFloat32);
+    const torch::Tensor low = output.low.to(torch::kFloat32);
+    return network.eraseOnly ? eraseLoss(high, low, target, first) : inbetweenLoss(high, low, target, mode);
 }
 
 } // namespace ib

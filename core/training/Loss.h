@@ -2,6 +2,7 @@
 // The paper's weighted mean squared error (SPEC.md §3).
 
 #include "io/Cut.h"
+#include "net/InbetweenNet.h"
 
 #include <torch/torch.h>
 
@@ -24,5 +25,23 @@ torch::Tensor weightedMse(const torch::Tensor &output, const torch::Tensor &targ
 // The training objective: the average of the high-res loss and the low-res
 // loss against the target downscaled to ½ (weights from that target).
 torch::Tensor inbetweenLoss(const torch::Tensor &high, const torch::Tensor &low, const torch::Tensor &target, DrawingMode mode);
+
+// Weights for an erase-only correction (NetworkConfig::eraseOnly) of `base`
+// (N×3×H×W): 1 on base's ink (gray < kLineThreshold, the pixels where
+// keepErasures decides between keeping and erasing), kMinLossWeight on its
+// paper, whose output generation throws away.
+torch::Tensor eraseWeights(const torch::Tensor &base);
+
+// The objective of an erase-only correction: inbetweenLoss's two terms with
+// eraseWeights of the drawing being corrected instead of the target's scan
+// weights. The target's weights are low on misplaced ink far from the
+// target's lines, the very pixels to be erased, and high on lines the base
+// lacks, which such a correction may not draw.
+torch::Tensor eraseLoss(const torch::Tensor &high, const torch::Tensor &low, const torch::Tensor &target, const torch::Tensor &base);
+
+// What training minimises for `network`: eraseLoss of its first input for
+// an erase-only correction, inbetweenLoss (the paper's) otherwise.
+torch::Tensor trainingLoss(const NetworkConfig &network, DrawingMode mode, const NetOutput &output, const torch::Tensor &target,
+                           const torch::Tensor &first);
 
 } // namespace ib

@@ -350,7 +350,7 @@ Status runTraining(const TrainingRequest &request, TrainingControl &control, con
         const std::vector<RefinementCase> checkCases = refinementCases(*request.drawings, split.heldOut, settings);
         if (checksRefinement && split.heldOut.empty() && !resumeFrom)
             note(TrainerText::tr("This cut has too few drawings to check the network's correction on drawings it did not learn; "
-                                 "generation will use the aligned drawings"));
+                                 "inbetweens come from the drawings moved along the motion"));
         TripletSampler sampler(images, triplets, aug, settings.seed);
         if (resumeFrom && !info.rngState.empty() && !sampler.setRngState(info.rngState))
             note(TrainerText::tr("The stored random state could not be restored; augmentation starts a new sequence"));
@@ -433,7 +433,7 @@ Status runTraining(const TrainingRequest &request, TrainingControl &control, con
             net->train();
             cv::Mat predicted = cropTo(toMat(out.high.to(torch::kFloat32)), imageSize);
             if (settings.network.eraseOnly)
-                predicted = keepErasures(cropTo(a, imageSize), predicted);
+                predicted = keepErasures(cropTo(a, imageSize), cropTo(b, imageSize), predicted);
             callbacks.onPreview(info.iteration, previewBlock > 1 ? averageOverBlocks(predicted, previewBlock) : predicted);
         };
 
@@ -463,8 +463,7 @@ Status runTraining(const TrainingRequest &request, TrainingControl &control, con
             torch::Tensor loss;
             {
                 PrecisionScope precisionScope(settings.precision, request.device);
-                const NetOutput out = net->forward(first, second);
-                loss = inbetweenLoss(out.high.to(torch::kFloat32), out.low.to(torch::kFloat32), target, settings.mode);
+                loss = trainingLoss(settings.network, settings.mode, net->forward(first, second), target, first);
             }
             optimizer.zero_grad();
             loss.backward();

@@ -100,6 +100,57 @@ private Q_SLOTS:
         QVERIFY(std::abs(loss - 1.25e-3f) < 1e-7);
     }
 
+    // Weight 1 where the base's gray (0.299 R + 0.587 G + 0.114 B) is below
+    // 0.99, 1/20 elsewhere. (1,1) grey 0.98 → ink; (2,2) RGB (1, 0.99, 0.99)
+    // → gray 0.299 + 0.686·0.99 = 0.99214 → paper; (0,3) black → ink.
+    void eraseWeightsMarkTheBaseInk()
+    {
+        torch::Tensor base = white(4, 4);
+        base.index_put_({0, Slice(), 1, 1}, 0.98f);
+        base.index_put_({0, 1, 2, 2}, 0.99f);
+        base.index_put_({0, 2, 2, 2}, 0.99f);
+        base.index_put_({0, Slice(), 0, 3}, 0.f);
+        const torch::Tensor w = eraseWeights(base);
+        QCOMPARE(w.size(1), int64_t(1));
+        QCOMPARE(pixel(w, 1, 1), 1.f);
+        QCOMPARE(pixel(w, 0, 3), 1.f);
+        QCOMPARE(pixel(w, 2, 2), 0.05f);
+        QCOMPARE(pixel(w, 3, 0), 0.05f);
+    }
+
+    // 8×8. Misplaced ink: the base has a black 2×2 block at rows 0-1, cols
+    // 0-1, the target is blank, and the output keeps the block. High: 4
+    // pixels × 3 channels off by 1 at weight 1 → 12/192 = 0.0625; low (4×4):
+    // one black pixel off by 1 → 3/48 = 0.0625; the objective 0.0625. The
+    // target's scan weights would put 1/20 there (0.003125).
+    // A missing line: the target has the block at rows 4-5, cols 4-5, the
+    // base and the output are blank. The base's paper weighs 1/20: high
+    // 12·0.05/192 = 0.003125, low 3·0.05/48 = 0.003125.
+    void eraseLossWeighsTheBaseNotTheTarget()
+    {
+        torch::Tensor base = white(8, 8);
+        base.index_put_({0, Slice(), Slice(0, 2), Slice(0, 2)}, 0.f);
+        const torch::Tensor blank = white(8, 8);
+        const float kept = eraseLoss(base, halfSize(base), blank, base).item<float>();
+        QVERIFY(std::abs(kept - 0.0625f) < 1e-7);
+        const float asPaper = inbetweenLoss(base, halfSize(base), blank, DrawingMode::Scan).item<float>();
+        QVERIFY(std::abs(asPaper - 0.003125f) < 1e-7);
+
+        torch::Tensor target = white(8, 8);
+        target.index_put_({0, Slice(), Slice(4, 6), Slice(4, 6)}, 0.f);
+        const float missing = eraseLoss(blank, halfSize(blank), target, blank).item<float>();
+        QVERIFY(std::abs(missing - 0.003125f) < 1e-7);
+
+        // Training minimises that for an erase-only network, the paper's
+        // objective for any other.
+        NetworkConfig network;
+        network.residualFromFirst = network.eraseOnly = true;
+        const NetOutput keptOutput{base, halfSize(base)};
+        QVERIFY(std::abs(trainingLoss(network, DrawingMode::Scan, keptOutput, blank, base).item<float>() - 0.0625f) < 1e-7);
+        network.eraseOnly = false;
+        QVERIFY(std::abs(trainingLoss(network, DrawingMode::Scan, keptOutput, blank, base).item<float>() - 0.003125f) < 1e-7);
+    }
+
     // Bilinear ½ with align_corners=false is the 2×2 block mean.
     void halfSizeIsBlockMean()
     {

@@ -1,6 +1,7 @@
 // Training lowers the loss; stop + resume continues with the same state;
 // checkpoints are atomic and damaged ones are rejected.
 #include "TestSupport.h"
+#include "evaluation/Metrics.h"
 #include "generation/MotionAlignment.h"
 #include "generation/MotionInterpolator.h"
 #include "generation/NetworkInterpolator.h"
@@ -402,29 +403,38 @@ private Q_SLOTS:
 
     // keepErasures by hand: ink becomes paper only where the corrected gray
     // reaches kEraseLevel (0.9) and is kEraseLift (0.05) lighter than the
-    // ink; paper and what the metrics count as paper (gray ≥ 0.99) stay as
-    // they are whatever the correction says.
+    // ink, and the other moved drawing has paper there; paper and what the
+    // metrics count as paper (gray ≥ 0.99) stay as they are whatever the
+    // correction says.
     void erasuresAreKeptAndNothingElse()
     {
-        // The last two: a line's faint edge (gray 0.93) lifted by 0.03
-        // stays, lifted by 0.06 goes.
+        // Pixels 6 and 7: a line's faint edge (gray 0.93) lifted by 0.03
+        // stays, lifted by 0.06 goes. Pixels 8 and 9: ink the correction
+        // would erase, where the other drawing has ink (gray 0.5; stays) and
+        // where it has paper at the threshold (0.99; goes).
         const std::vector<cv::Vec3f> base{{0.2f, 0.2f, 0.2f}, {0.2f, 0.2f, 0.2f}, {1, 1, 1},
                                           {0.995f, 0.995f, 0.995f}, {0.9f, 0.1f, 0.1f}, {0.2f, 0.2f, 0.2f},
-                                          {0.93f, 0.93f, 0.93f}, {0.93f, 0.93f, 0.93f}};
+                                          {0.93f, 0.93f, 0.93f}, {0.93f, 0.93f, 0.93f}, {0.2f, 0.2f, 0.2f},
+                                          {0.2f, 0.2f, 0.2f}};
         // gray of the red ink: 0.299·0.9 + 0.587·0.1 + 0.114·0.1 = 0.3398
         const std::vector<cv::Vec3f> corrected{{0.95f, 0.95f, 0.95f}, {0.85f, 0.85f, 0.85f}, {0.3f, 0.3f, 0.3f},
                                                {0.95f, 0.95f, 0.95f}, {0.92f, 0.92f, 0.92f}, {0.9f, 0.9f, 0.9f},
-                                               {0.96f, 0.96f, 0.96f}, {0.99f, 0.99f, 0.99f}};
+                                               {0.96f, 0.96f, 0.96f}, {0.99f, 0.99f, 0.99f}, {0.95f, 0.95f, 0.95f},
+                                               {0.95f, 0.95f, 0.95f}};
         const std::vector<cv::Vec3f> expected{{1, 1, 1}, {0.2f, 0.2f, 0.2f}, {1, 1, 1},
                                               {0.995f, 0.995f, 0.995f}, {1, 1, 1}, {1, 1, 1},
-                                              {0.93f, 0.93f, 0.93f}, {1, 1, 1}};
-        cv::Mat b(1, int(base.size()), CV_32FC3), c(1, int(base.size()), CV_32FC3);
-        for (int i = 0; i < b.cols; ++i) {
+                                              {0.93f, 0.93f, 0.93f}, {1, 1, 1}, {0.2f, 0.2f, 0.2f},
+                                              {1, 1, 1}};
+        const int n = int(base.size());
+        cv::Mat b(1, n, CV_32FC3), c(1, n, CV_32FC3), other(1, n, CV_32FC3, cv::Scalar::all(1.0));
+        for (int i = 0; i < n; ++i) {
             b.at<cv::Vec3f>(0, i) = base[size_t(i)];
             c.at<cv::Vec3f>(0, i) = corrected[size_t(i)];
         }
-        const cv::Mat out = keepErasures(b, c);
-        for (int i = 0; i < b.cols; ++i)
+        other.at<cv::Vec3f>(0, 8) = cv::Vec3f(0.5f, 0.5f, 0.5f);
+        other.at<cv::Vec3f>(0, 9) = cv::Vec3f(0.99f, 0.99f, 0.99f);
+        const cv::Mat out = keepErasures(b, other, c);
+        for (int i = 0; i < n; ++i)
             QVERIFY2(out.at<cv::Vec3f>(0, i) == expected[size_t(i)], qPrintable(QStringLiteral("pixel %1").arg(i)));
     }
 
@@ -461,7 +471,8 @@ private Q_SLOTS:
     // the drawings around, as MotionInterpolator makes it (not from a
     // generated 1/2 frame, SPEC.md §5's order), and the network runs on
     // each (an output that erases nothing leaves them exactly; one that
-    // erases everything leaves paper).
+    // erases everything leaves only the ink the other drawing, moved to the
+    // same place, has too).
     void eraseOnlyCorrectionKeepsTheMotionsFrames()
     {
         const std::vector<cv::Mat> cut = slowingRing();
@@ -479,9 +490,18 @@ private Q_SLOTS:
             NetworkInterpolator model(net, torch::kCPU, Precision::Float32, TilingSettings{}, InferenceOptions::from(s, true));
             const std::vector<cv::Mat> frames = model.inbetweens(cut[2], cut[4], 4, around);
             QCOMPARE(frames.size(), size_t(3));
+            MotionAligner aligner(DrawingMode::Scan, s.motion);
+            const std::vector<MovedPair> pairs = aligner.lineArtPairsAt(cut[2], cut[4], {0.25, 0.5, 0.75}, around);
             for (size_t k = 0; k < 3; ++k) {
-                const cv::Mat expected = bias < 0 ? motion[k] : cv::Mat(motion[k].size(), CV_32FC3, cv::Scalar::all(1.0));
-                QCOMPARE(cv::norm(frames[k], expected, cv::NORM_INF), 0.0);
+                QCOMPARE(cv::norm(pairs[k].nearer, motion[k], cv::NORM_INF), 0.0);
+                if (bias < 0) {
+                    QCOMPARE(cv::norm(frames[k], motion[k], cv::NORM_INF), 0.0);
+                    continue;
+                }
+                const cv::Mat nearerInk = grayOf(motion[k]) < kLineThreshold, fartherInk = grayOf(pairs[k].farther) < kLineThreshold;
+                const cv::Mat frameInk = grayOf(frames[k]) < kLineThreshold;
+                QCOMPARE(cv::countNonZero(frameInk != (nearerInk & fartherInk)), 0);
+                QVERIFY(cv::countNonZero(frameInk) > 0 && cv::countNonZero(frameInk) < cv::countNonZero(nearerInk));
             }
             if (bias < 0)
                 QCOMPARE(cv::norm(model.interpolate(cut[2], cut[4]), straight[1], cv::NORM_INF), 0.0);
