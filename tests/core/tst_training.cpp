@@ -73,6 +73,27 @@ std::vector<cv::Mat> slowingRing()
 }
 // A network whose output is its base shifted by `bias` (the output layer's
 // bias; the output layers start at zero).
+// The last training preview of two iterations of `preset` at a tiny size on
+// `drawings`; empty if training failed.
+cv::Mat lastPreview(const std::vector<cv::Mat> &drawings, const std::string &preset, DrawingMode mode)
+{
+    TrainingRequest r;
+    r.drawings = std::make_shared<const std::vector<cv::Mat>>(drawings);
+    r.settings = *presetSettings(preset);
+    r.settings.network.shape.width = 0.125;
+    r.settings.cropWidth = r.settings.cropHeight = 48;
+    r.settings.batchSize = 2;
+    r.settings.mode = mode;
+    r.targetIterations = 2;
+    r.previewIntervalSeconds = 1e-9;
+    cv::Mat preview;
+    TrainingCallbacks cb;
+    cb.onPreview = [&](int64_t, const cv::Mat &image) { preview = image.clone(); };
+    TrainingControl control;
+    const Status s = runTraining(r, control, cb);
+    return s.ok() ? preview : cv::Mat();
+}
+
 InbetweenNet withOutputBias(const NetworkConfig &config, float bias)
 {
     InbetweenNet net(config);
@@ -652,29 +673,11 @@ private Q_SLOTS:
             cv::resize(small, enlarged, {}, 4, 4, cv::INTER_NEAREST);
             sprites.push_back(enlarged);
         }
-        const auto drawings = std::make_shared<const std::vector<cv::Mat>>(sprites);
-        auto previewOf = [&](const std::string &preset) {
-            TrainingRequest r;
-            r.drawings = drawings;
-            r.settings = *presetSettings(preset);
-            r.settings.network.shape.width = 0.125;
-            r.settings.cropWidth = r.settings.cropHeight = 48;
-            r.settings.batchSize = 2;
-            r.settings.mode = DrawingMode::Cel;
-            r.targetIterations = 2;
-            r.previewIntervalSeconds = 1e-9;
-            cv::Mat preview;
-            TrainingCallbacks cb;
-            cb.onPreview = [&](int64_t, const cv::Mat &image) { preview = image.clone(); };
-            TrainingControl control;
-            const Status s = runTraining(r, control, cb);
-            return s.ok() ? preview : cv::Mat();
-        };
-        const cv::Mat aligned = previewOf("aligned");
+        const cv::Mat aligned = lastPreview(sprites, "aligned", DrawingMode::Cel);
         QVERIFY(!aligned.empty());
         QCOMPARE(aligned.size(), sprites.front().size());
         QCOMPARE(cv::norm(aligned, averageOverBlocks(aligned, 4), cv::NORM_INF), 0.0);
-        const cv::Mat paper = previewOf("cell");
+        const cv::Mat paper = lastPreview(sprites, "cell", DrawingMode::Cel);
         QVERIFY(!paper.empty());
         QVERIFY(cv::norm(paper, averageOverBlocks(paper, 4), cv::NORM_INF) > 1e-3);
     }
@@ -685,23 +688,9 @@ private Q_SLOTS:
     void erasingPreviewOnlyErases()
     {
         const std::vector<cv::Mat> drawings = test::movingDisc({48, 48}, 4, 3, 5);
-        TrainingRequest r;
-        r.drawings = std::make_shared<const std::vector<cv::Mat>>(drawings);
-        r.settings = *presetSettings("aligned");
-        r.settings.mode = DrawingMode::Scan;
-        r.settings.network.shape.width = 0.125;
-        r.settings.cropWidth = r.settings.cropHeight = 48;
-        r.settings.batchSize = 2;
-        r.targetIterations = 2;
-        r.previewIntervalSeconds = 1e-9;
-        cv::Mat preview;
-        TrainingCallbacks cb;
-        cb.onPreview = [&](int64_t, const cv::Mat &image) { preview = image.clone(); };
-        TrainingControl control;
-        const Status s = runTraining(r, control, cb);
-        QVERIFY2(s.ok(), s.message.c_str());
+        const cv::Mat preview = lastPreview(drawings, "aligned", DrawingMode::Scan);
         QVERIFY(!preview.empty());
-        const cv::Mat moved = MotionAligner(DrawingMode::Scan, r.settings.motion).alignTowardMiddle(drawings[0], drawings[2]).first;
+        const cv::Mat moved = MotionAligner(DrawingMode::Scan, presetSettings("aligned")->motion).alignTowardMiddle(drawings[0], drawings[2]).first;
         for (int y = 0; y < preview.rows; ++y)
             for (int x = 0; x < preview.cols; ++x) {
                 const cv::Vec3f p = preview.at<cv::Vec3f>(y, x);
