@@ -80,6 +80,10 @@
         <source>The network&apos;s correction is not used: it scored %1 (lower is better). Inbetweens come from the drawings moved along the motion.</source>
         <translation>ネットワークの補正は使いません。%1 でした（低いほど良い）。中割りは、動きに沿って移動した絵から作ります。</translation>
     </message>
+    <message>
+        <source>The network&apos;s correction is not used: the motion holds this cut&apos;s drawings, and erasing from a held drawing would only break its lines.</source>
+        <translation>ネットワークの補正は使いません。このカットの動きは止め（絵を動かさない）で、止めた絵から消すと線が途切れるだけだからです。</translation>
+    </message>
 </context>
 <context>
     <name>Cli</name>
@@ -1810,6 +1814,10 @@ Run &apos;inbetween COMMAND --help&apos; for the options of a command.</source>
     <message>
         <source>Starting from the weights of %1</source>
         <translation>%1 の重みから開始します</translation>
+    </message>
+    <message>
+        <source>This cut has too few drawings to check a correction learned from them; the start model, which learned none of them, is checked on them and kept as it is, without training</source>
+        <translation>このカットは絵の枚数が少なく、カットから学んだ補正を確かめられません。開始モデルはこのカットの絵を一枚も学んでいないので、その絵で確かめ、学習せずにそのまま残します</translation>
     </message>
 </context>
 <context>

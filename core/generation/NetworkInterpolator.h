@@ -27,7 +27,8 @@ struct InferenceOptions {
     MotionSettings motion;
     static InferenceOptions from(const TrainingSettings &s, bool refinementAccepted = true)
     {
-        return {s.alignInputs, s.cleanOutput, s.mode, refinementAccepted || !(s.alignInputs && s.network.residual), s.motion};
+        const bool checked = s.alignInputs && s.network.residual;
+        return {s.alignInputs, s.cleanOutput, s.mode, !checked || (refinementAccepted && !s.erasesFromHeldDrawings()), s.motion};
     }
 };
 

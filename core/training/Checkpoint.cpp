@@ -175,6 +175,9 @@ QString correctionUseText(const CheckpointInfo &info)
 {
     if (!(info.settings.alignInputs && info.settings.network.residual))
         return QString();
+    if (info.settings.erasesFromHeldDrawings())
+        return CheckpointText::tr("The network's correction is not used: the motion holds this cut's drawings, and erasing "
+                                  "from a held drawing would only break its lines.");
     if (info.refinementTriplets == 0)
         return CheckpointText::tr("The network's correction is not used: the cut is too short to check it on drawings "
                                   "held out of training. Inbetweens come from the drawings moved along the motion.");

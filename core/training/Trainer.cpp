@@ -16,6 +16,7 @@
 #include <algorithm>
 #include <chrono>
 #include <deque>
+#include <iterator>
 
 namespace ib {
 
@@ -249,7 +250,7 @@ RefinementCheck checkRefinement(InbetweenNet &net, const std::vector<RefinementC
     check.triplets = int(cases.size());
     check.network /= double(cases.size());
     check.base /= double(cases.size());
-    check.accepted = check.network < check.base;
+    check.accepted = check.network < check.base && !settings.erasesFromHeldDrawings();
     net->train();
     return check;
 }
@@ -344,11 +345,24 @@ Status runTraining(const TrainingRequest &request, TrainingControl &control, con
         const std::vector<Triplet> cutTriplets = paperTriplets(int(request.drawings->size()));
         const bool checksRefinement = settings.alignInputs && settings.network.residual;
         const TripletSplit split = checksRefinement ? splitForRefinementCheck(cutTriplets) : TripletSplit{cutTriplets, {}};
+        // A start model has learned none of a short cut: checked on all of
+        // it, it is kept as it is, since training on those triplets would
+        // leave none unseen to check on. A resumed model that was checked so
+        // (triplets checked, none held out) stays untrained too.
+        const bool keepsStartModel = checksRefinement && split.heldOut.empty()
+                                     && (resumeFrom ? info.refinementTriplets > 0 : !request.startFrom.empty());
+        std::vector<Triplet> checkedTriplets = split.heldOut;
+        if (keepsStartModel)
+            std::copy_if(cutTriplets.begin(), cutTriplets.end(), std::back_inserter(checkedTriplets),
+                         [](const Triplet &t) { return t.first != t.last; });
         const auto prepared = trainingImages(request.drawings, split.training, settings);
         const std::shared_ptr<const std::vector<cv::Mat>> images = prepared.first;
         const std::vector<Triplet> &triplets = prepared.second;
-        const std::vector<RefinementCase> checkCases = refinementCases(*request.drawings, split.heldOut, settings);
-        if (checksRefinement && split.heldOut.empty() && !resumeFrom)
+        const std::vector<RefinementCase> checkCases = refinementCases(*request.drawings, checkedTriplets, settings);
+        if (keepsStartModel && !resumeFrom)
+            note(TrainerText::tr("This cut has too few drawings to check a correction learned from them; the start model, "
+                                 "which learned none of them, is checked on them and kept as it is, without training"));
+        else if (checksRefinement && split.heldOut.empty() && !resumeFrom)
             note(TrainerText::tr("This cut has too few drawings to check the network's correction on drawings it did not learn; "
                                  "inbetweens come from the drawings moved along the motion"));
         TripletSampler sampler(images, triplets, aug, settings.seed);
@@ -437,7 +451,7 @@ Status runTraining(const TrainingRequest &request, TrainingControl &control, con
             callbacks.onPreview(info.iteration, previewBlock > 1 ? averageOverBlocks(predicted, previewBlock) : predicted);
         };
 
-        while (!control.stopRequested()) {
+        while (!keepsStartModel && !control.stopRequested()) {
             if (request.targetIterations > 0 && info.iteration >= request.targetIterations)
                 break;
             if (request.maxSeconds > 0 && elapsed() >= request.maxSeconds)

@@ -45,6 +45,8 @@ struct TrainingRequest {
     // file instead of a random initialisation: another cut's model with the
     // same network, e.g. the previous cut of the same character. Iterations,
     // optimizer state and the cut's motion start afresh. Empty: random.
+    // On a cut too short for the refinement check's held-out triplets the
+    // start model is checked on the whole cut and not trained (RefinementCheck).
     std::filesystem::path startFrom;
     int64_t targetIterations = 0; // total for the model; 0 = no limit
     double maxSeconds = 0;        // this run's wall time; 0 = no limit
@@ -98,8 +100,14 @@ Status runTraining(const TrainingRequest &request, TrainingControl &control, con
 // triplets it trains on a correction always looks better than it is: a
 // squared error falls there while real inbetweens get worse (measured on
 // colour cuts, docs/quality.md). A cut too short to spare triplets (fewer
-// than kMinTripletsForHeldOutCheck motion triplets) cannot show that the
-// correction generalises, and gets the motion alone.
+// than kMinTripletsForHeldOutCheck motion triplets) cannot show that a
+// correction learned from it generalises, and gets the motion alone; but
+// a model started from another (TrainingRequest::startFrom) has learned
+// none of it, so there the start model is checked on the cut's own motion
+// triplets (refinementCases) and kept as it is, without training (docs/quality.md,
+// "A start model on a short cut"). An erase-only correction is never used
+// where calibration holds the drawings: erasing from a held drawing only
+// breaks its lines where the next one differs.
 struct RefinementCheck {
     bool accepted = false;          // checked on held-out triplets and network < base
     int triplets = 0;               // held-out triplets checked on

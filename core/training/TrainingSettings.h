@@ -49,6 +49,12 @@ struct TrainingSettings {
 
     QJsonObject toJson() const;
     static std::optional<TrainingSettings> fromJson(const QJsonObject &json, std::string *error);
+
+    // An erase-only correction of drawings that calibration holds instead of
+    // moving. Its correction is never used (RefinementCheck, Trainer.h):
+    // erasing from a held drawing only breaks its lines where the next
+    // drawing differs, which may score better and is no inbetween.
+    bool erasesFromHeldDrawings() const { return network.eraseOnly && motion.flow == MotionFlow::Hold; }
 };
 
 

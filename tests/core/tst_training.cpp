@@ -296,6 +296,86 @@ private Q_SLOTS:
         QCOMPARE(optimizerState(next).at("step0").item<double>(), 1.0);
     }
 
+    // A cut too short for held-out triplets (seven drawings: five motion
+    // triplets, where the check needs seven) cannot check what it teaches,
+    // but a start model learned none of it: the start model is checked on
+    // the cut's own triplets (four, spread over the five) and kept as it
+    // is, also when the run is resumed. Without a start model the same cut
+    // trains, unchecked, as before.
+    void shortCutChecksItsStartModelAndKeepsIt()
+    {
+        QTemporaryDir dir;
+        TrainingSettings s = *presetSettings("aligned");
+        s.mode = DrawingMode::Scan;
+        s.network.shape.width = 0.125;
+        s.cropWidth = s.cropHeight = 48;
+        s.batchSize = 2;
+        s.checkpointIntervalSeconds = 1e6;
+        s.network.residualFromFirst = s.network.eraseOnly = true;
+        const fs::path startPath = dir.filePath(QStringLiteral("start.ibm")).toStdString();
+        InbetweenNet start = withOutputBias(s.network, 0.95f); // erases all it may
+        CheckpointInfo startInfo;
+        startInfo.settings = s;
+        QVERIFY(saveCheckpoint(startPath, start, nullptr, startInfo).ok());
+
+        const std::vector<cv::Mat> cut = slowingRing();
+        const fs::path modelPath = dir.filePath(QStringLiteral("short.ibm")).toStdString();
+        TrainingRequest r;
+        r.drawings = std::make_shared<const std::vector<cv::Mat>>(cut);
+        r.settings = s;
+        r.checkpointPath = modelPath;
+        r.targetIterations = 20;
+        r.startFrom = startPath;
+        std::vector<std::string> notes;
+        TrainingCallbacks cb;
+        cb.onNote = [&](const std::string &n) { notes.push_back(n); };
+        TrainingControl control;
+        Status status = runTraining(r, control, cb);
+        QVERIFY2(status.ok(), status.message.c_str());
+        QVERIFY(std::any_of(notes.begin(), notes.end(), [](const std::string &n) { return n.find("kept as it is") != std::string::npos; }));
+
+        auto checkWeightsAreTheStartModels = [&] {
+            auto kept = Checkpoint::read(modelPath);
+            QVERIFY(kept.ok());
+            QCOMPARE(kept->info().iteration, int64_t(0));
+            QCOMPARE(kept->info().refinementTriplets, 4);
+            auto net = kept->restoreModel(torch::kCPU);
+            const auto a = start->named_parameters();
+            const auto b = (*net)->named_parameters();
+            for (const auto &p : a)
+                QVERIFY2(torch::equal(p.value(), b[p.key()]), p.key().c_str());
+            // The verdict is the check of that network on the cut's motion triplets.
+            std::vector<Triplet> motion;
+            for (const Triplet &t : paperTriplets(int(cut.size())))
+                if (t.first != t.last)
+                    motion.push_back(t);
+            QCOMPARE(motion.size(), size_t(5));
+            const TrainingSettings &used = kept->info().settings;
+            const RefinementCheck check = checkRefinement(start, refinementCases(cut, motion, used), used, torch::kCPU);
+            QCOMPARE(kept->info().refinementScore, check.network);
+            QCOMPARE(kept->info().baseScore, check.base);
+            QCOMPARE(kept->info().refinementAccepted, check.accepted);
+            QVERIFY(check.network != check.base); // the erasing start model changed the frames it was checked on
+        };
+        checkWeightsAreTheStartModels();
+        r.resume = true;
+        r.startFrom.clear();
+        status = runTraining(r, control, cb);
+        QVERIFY2(status.ok(), status.message.c_str());
+        checkWeightsAreTheStartModels();
+
+        TrainingRequest fresh = r;
+        fresh.resume = false;
+        fresh.targetIterations = 3;
+        fresh.checkpointPath = dir.filePath(QStringLiteral("fresh.ibm")).toStdString();
+        status = runTraining(fresh, control, {});
+        QVERIFY2(status.ok(), status.message.c_str());
+        auto trained = Checkpoint::read(fresh.checkpointPath);
+        QCOMPARE(trained->info().iteration, int64_t(3));
+        QCOMPARE(trained->info().refinementTriplets, 0);
+        QVERIFY(!trained->info().refinementAccepted);
+    }
+
     void startFromRefusesAnotherNetwork()
     {
         QTemporaryDir dir;
@@ -591,6 +671,54 @@ private Q_SLOTS:
         QVERIFY2(text.contains(QStringLiteral("not used")) && text.contains(QStringLiteral("too short")), qPrintable(text));
         info.settings = *presetSettings("scan");
         QVERIFY(describeCorrectionUse(info).empty());
+    }
+
+    // Erasing from drawings that calibration holds is never used, however
+    // it scores: a stray dot on a held drawing, which an erase-everything
+    // network removes (chamfer 0 against the target, the drawing alone more),
+    // is accepted when the drawings move and rejected when they are held;
+    // generation leaves it out and the model says why. A cel's correction of
+    // held drawings is the check's to judge, as before.
+    void heldDrawingsAreNotErasedFrom()
+    {
+        TrainingSettings s = *presetSettings("aligned");
+        s.mode = DrawingMode::Scan;
+        s.network.shape.width = 0.125;
+        s.network.residualFromFirst = s.network.eraseOnly = true;
+        cv::Mat target(32, 32, CV_32FC3, cv::Scalar::all(1.0));
+        cv::line(target, {4, 8}, {27, 8}, cv::Scalar::all(0.0), 1);
+        cv::Mat strayDot = target.clone();
+        strayDot.at<cv::Vec3f>(24, 24) = cv::Vec3f(0, 0, 0);
+        const std::vector<RefinementCase> cases{{{strayDot, target}, strayDot, target}};
+        InbetweenNet net = withOutputBias(s.network, 0.95f);
+
+        s.motion.flow = MotionFlow::Fused;
+        QVERIFY(!s.erasesFromHeldDrawings());
+        RefinementCheck moved = checkRefinement(net, cases, s, torch::kCPU);
+        QCOMPARE(moved.network, 0.0);
+        QVERIFY(moved.base > 0.0);
+        QVERIFY(moved.accepted);
+        QVERIFY(InferenceOptions::from(s, true).applyNetwork);
+
+        s.motion.flow = MotionFlow::Hold;
+        QVERIFY(s.erasesFromHeldDrawings());
+        const RefinementCheck held = checkRefinement(net, cases, s, torch::kCPU);
+        QCOMPARE(held.network, moved.network);
+        QCOMPARE(held.base, moved.base);
+        QVERIFY(!held.accepted);
+        QVERIFY(!InferenceOptions::from(s, true).applyNetwork);
+        CheckpointInfo info;
+        info.settings = s;
+        info.refinementAccepted = true; // as a file written before the rule would say
+        info.refinementTriplets = 2;
+        info.refinementScore = 0;
+        info.baseScore = held.base;
+        const QString text = QString::fromStdString(describeCorrectionUse(info));
+        QVERIFY2(text.contains(QStringLiteral("not used")) && text.contains(QStringLiteral("held")), qPrintable(text));
+
+        s.network.eraseOnly = false;
+        QVERIFY(!s.erasesFromHeldDrawings());
+        QVERIFY(InferenceOptions::from(s, true).applyNetwork);
     }
 
     // Which triplets the check holds out, worked out by hand from the rule
