@@ -345,9 +345,9 @@ Status runTraining(const TrainingRequest &request, TrainingControl &control, con
         const std::vector<Triplet> cutTriplets = paperTriplets(int(request.drawings->size()));
         const bool checksRefinement = settings.alignInputs && settings.network.residual;
         const TripletSplit split = checksRefinement ? splitForRefinementCheck(cutTriplets) : TripletSplit{cutTriplets, {}};
-        // A start model has learned none of a short cut: checked on all of
-        // it, it is kept as it is, since training on those triplets would
-        // leave none unseen to check on. A resumed model that was checked so
+        // A start model has learned none of a short cut: checked on the
+        // cut's own motion triplets, it is kept as it is, since training on
+        // them would leave none unseen to check on. A resumed model that was checked so
         // (triplets checked, none held out) stays untrained too.
         const bool keepsStartModel = checksRefinement && split.heldOut.empty()
                                      && (resumeFrom ? info.refinementTriplets > 0 : !request.startFrom.empty());

@@ -46,7 +46,8 @@ struct TrainingRequest {
     // same network, e.g. the previous cut of the same character. Iterations,
     // optimizer state and the cut's motion start afresh. Empty: random.
     // On a cut too short for the refinement check's held-out triplets the
-    // start model is checked on the whole cut and not trained (RefinementCheck).
+    // start model is checked on the cut's own triplets and not trained
+    // (RefinementCheck).
     std::filesystem::path startFrom;
     int64_t targetIterations = 0; // total for the model; 0 = no limit
     double maxSeconds = 0;        // this run's wall time; 0 = no limit
