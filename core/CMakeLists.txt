@@ -20,6 +20,7 @@ add_library(core STATIC
     training/Checkpoint.h training/Checkpoint.cpp
     training/ThreadTuner.h training/ThreadTuner.cpp
     training/Trainer.h training/Trainer.cpp
+    training/ShippedModel.h training/ShippedModel.cpp
     generation/Interpolator.h generation/Interpolator.cpp
     generation/NetworkInterpolator.h generation/NetworkInterpolator.cpp
     generation/Generation.h generation/Generation.cpp
@@ -40,6 +41,9 @@ target_include_directories(core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(core PUBLIC Qt6::Core ${TORCH_LIBRARIES} ${OpenCV_LIBS})
 target_include_directories(core SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS} ${TORCH_INCLUDE_DIRS})
 target_compile_definitions(core PUBLIC IB_VERSION="${PROJECT_VERSION}")
+# A build tree finds the shipped start model in the sources (ShippedModel.h).
+set_source_files_properties(training/ShippedModel.cpp PROPERTIES
+    COMPILE_DEFINITIONS IB_SOURCE_MODELS_DIR="${PROJECT_SOURCE_DIR}/resources/models")
 target_precompile_headers(core PRIVATE <torch/torch.h> <opencv2/core.hpp>)
 set_target_properties(core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 

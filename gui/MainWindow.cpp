@@ -1340,6 +1340,7 @@ void MainWindow::startTraining()
     job.checkpointPath = m_session.checkpointPath;
     job.resume = QFileInfo::exists(m_session.checkpointPath);
     job.startFrom = m_trainingPanel->startFromModel();
+    job.shippedStart = !m_trainingPanel->randomWeights();
     job.maxSeconds = m_trainingPanel->budgetMinutes() * 60.0;
     job.targetIterations = m_trainingPanel->targetIterations();
     // A preview is a full-size forward pass: less often on large drawings.

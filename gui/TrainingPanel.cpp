@@ -87,9 +87,14 @@ TrainingPanel::TrainingPanel(QWidget *parent) : QWidget(parent)
     form->addRow(tr("Device"), m_device);
     form->addRow(tr("Time budget"), m_budget);
     form->addRow(tr("Iterations"), m_iterations);
-    // Item data: the model path; the last item opens a file dialog.
+    // Item data: empty for the default start, "random", or the model path;
+    // the last item opens a file dialog.
     m_startFrom = new QComboBox(this);
-    m_startFrom->addItem(tr("Random weights"), QString());
+    m_startFrom->addItem(tr("Default"), QString());
+    m_startFrom->setItemData(0, tr("Random weights; a line-art cut too short to check a correction learned from it "
+                                   "starts from the line-art model shipped with the app, checked on the cut"),
+                             Qt::ToolTipRole);
+    m_startFrom->addItem(tr("Random weights"), QStringLiteral("random"));
     m_startFrom->addItem(tr("Another cut's model…"), QStringLiteral("?"));
     m_startFrom->setToolTip(tr("A new model can start from the model of another cut with the same preset, "
                                "the previous cut of the same character for example, instead of random weights"));
@@ -260,8 +265,10 @@ void TrainingPanel::setResumableIteration(qint64 iteration)
 QString TrainingPanel::startFromModel() const
 {
     const QString path = m_startFrom->currentData().toString();
-    return path == QLatin1String("?") ? QString() : path;
+    return path == QLatin1String("?") || path == QLatin1String("random") ? QString() : path;
 }
+
+bool TrainingPanel::randomWeights() const { return m_startFrom->currentData().toString() == QLatin1String("random"); }
 
 void TrainingPanel::setStartFromModel(const QString &path)
 {
@@ -282,7 +289,7 @@ void TrainingPanel::chooseStartFromModel()
 {
     const QString path = QFileDialog::getOpenFileName(this, tr("Start from another cut's model"), QString(),
                                                       tr("Models (*.pt *.ibm);;All files (*)"));
-    setStartFromModel(path); // cancelled: back to random weights
+    setStartFromModel(path); // cancelled: back to the default start
 }
 
 void TrainingPanel::updateButtons()

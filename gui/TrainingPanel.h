@@ -41,9 +41,12 @@ public:
     qint64 targetIterations() const;
     void setTargetIterations(qint64 iterations);
     // The model file a new model starts from (another cut's), or empty for
-    // random weights. Only offered while the cut has no model of its own.
+    // the default start (TrainingRequest::shippedStart) or random weights.
+    // Only offered while the cut has no model of its own.
     QString startFromModel() const;
-    void setStartFromModel(const QString &path);
+    void setStartFromModel(const QString &path); // empty: the default start
+    // "Random weights" chosen: no shipped start either.
+    bool randomWeights() const;
 
     State state() const { return m_state; }
     void setState(State state);

@@ -40,6 +40,7 @@ struct TrainingJob {
     QString checkpointPath;
     bool resume = false;          // continue checkpointPath when it exists
     QString startFrom;            // a new model starts from this model's weights (TrainingRequest::startFrom); empty: random
+    bool shippedStart = true;     // TrainingRequest::shippedStart
     double maxSeconds = 0;        // 0 = no limit
     qint64 targetIterations = 0;  // total for the model; 0 = no limit
     double previewIntervalSeconds = 5;

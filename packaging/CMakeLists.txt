@@ -24,6 +24,7 @@ install(FILES ${IB_MAN_GZ} DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
 
 # The app looks for the sample cut in ../share/inbetween-studio next to its binary.
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/resources/sample_cut DESTINATION ${CMAKE_INSTALL_DATADIR}/inbetween-studio)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/resources/models DESTINATION ${CMAKE_INSTALL_DATADIR}/inbetween-studio)
 
 if(TARGET inbetween-studio)
     install(FILES inbetween-studio.desktop DESTINATION ${CMAKE_INSTALL_DATADIR}/applications)

@@ -977,6 +977,18 @@ Run &apos;inbetween COMMAND --help&apos; for the options of a command.</source>
         <source>--format must be png, tif, apng, gif or mp4</source>
         <translation>--format は png、tif、apng、gif、mp4 のいずれかにしてください</translation>
     </message>
+    <message>
+        <source>Start a new model from random weights also on a line-art cut too short to check a correction learned from it, where it would start from the line-art model shipped with the app.</source>
+        <translation>学んだ補正を確かめられないほど短い線画のカットでも、アプリ付属の線画モデルではなくランダムな重みから新しいモデルを始めます。</translation>
+    </message>
+    <message>
+        <source>--start-from and --random-weights are two starts: pass one of the two</source>
+        <translation>--start-from と --random-weights はどちらも開始の指定です。どちらか一方だけを指定してください</translation>
+    </message>
+    <message>
+        <source>Start from random weights also where a short line-art cut would start from the line-art model shipped with the app.</source>
+        <translation>短い線画のカットでも、アプリ付属の線画モデルではなくランダムな重みから始めます。</translation>
+    </message>
 </context>
 <context>
     <name>Cut</name>
@@ -1818,6 +1830,10 @@ Run &apos;inbetween COMMAND --help&apos; for the options of a command.</source>
     <message>
         <source>This cut has too few drawings to check a correction learned from them; the start model, which learned none of them, is checked on them and kept as it is, without training</source>
         <translation>このカットは絵の枚数が少なく、カットから学んだ補正を確かめられません。開始モデルはこのカットの絵を一枚も学んでいないので、その絵で確かめ、学習せずにそのまま残します</translation>
+    </message>
+    <message>
+        <source>Starting from the line-art model shipped with the app (%1), trained beforehand on synthetic drawings</source>
+        <translation>アプリ付属の線画モデル（%1、合成した絵であらかじめ学習済み）から始めます</translation>
     </message>
 </context>
 <context>
@@ -2953,6 +2969,14 @@ Run &apos;inbetween COMMAND --help&apos; for the options of a command.</source>
     <message>
         <source>Training loss per iteration (faint) and its moving average (strong), log scale</source>
         <translation>反復ごとの学習損失（薄い線）とその移動平均（濃い線）、対数目盛</translation>
+    </message>
+    <message>
+        <source>Default</source>
+        <translation>既定</translation>
+    </message>
+    <message>
+        <source>Random weights; a line-art cut too short to check a correction learned from it starts from the line-art model shipped with the app, checked on the cut</source>
+        <translation>ランダムな重み。ただし、学んだ補正を確かめられないほど短い線画のカットは、アプリ付属の線画モデルから始め、そのカットの絵で確かめます</translation>
     </message>
 </context>
 <context>

@@ -84,6 +84,7 @@ int runTrain(const QStringList &arguments)
     const QCommandLineOption iterations(QStringLiteral("iterations"), TrainText::tr("Train the model to N iterations in total."), QStringLiteral("N"));
     const QCommandLineOption resume(QStringLiteral("resume"), TrainText::tr("Continue the model file if it exists."));
     const QCommandLineOption startFrom(QStringLiteral("start-from"), TrainText::tr("Start a new model from the weights of FILE (another cut's model of the same preset) instead of random ones."), QStringLiteral("FILE"));
+    const QCommandLineOption randomWeights(QStringLiteral("random-weights"), TrainText::tr("Start a new model from random weights also on a line-art cut too short to check a correction learned from it, where it would start from the line-art model shipped with the app."));
     const QCommandLineOption overwrite(QStringLiteral("overwrite"), TrainText::tr("Start over even if the model file exists."));
     const QCommandLineOption device(QStringLiteral("device"), TrainText::tr("auto, cpu or cuda (default auto)."), QStringLiteral("D"), QStringLiteral("auto"));
     const QCommandLineOption mode(QStringLiteral("mode"), TrainText::tr("auto, scan (line drawings) or cel (painted); default auto."), QStringLiteral("MODE"), QStringLiteral("auto"));
@@ -92,7 +93,7 @@ int runTrain(const QStringList &arguments)
     const QCommandLineOption progress(QStringLiteral("progress"), TrainText::tr("auto, bar, lines, json or none."), QStringLiteral("STYLE"), QStringLiteral("auto"));
     const QCommandLineOption seed(QStringLiteral("seed"), TrainText::tr("Random seed."), QStringLiteral("N"));
     const QCommandLineOption checkpointMinutes(QStringLiteral("checkpoint-minutes"), TrainText::tr("Minutes between checkpoints."), QStringLiteral("M"));
-    parser.addOptions({model, preset, minutes, iterations, resume, startFrom, overwrite, device, mode, precision, threads, progress, seed, checkpointMinutes});
+    parser.addOptions({model, preset, minutes, iterations, resume, startFrom, randomWeights, overwrite, device, mode, precision, threads, progress, seed, checkpointMinutes});
     if (auto code = parseOrExit(parser, arguments, TrainText::tr("Train the network on one cut's own drawings.")))
         return *code;
     if (parser.positionalArguments().size() != 1)
@@ -134,7 +135,10 @@ int runTrain(const QStringList &arguments)
     if (request.resume && parser.isSet(startFrom))
         return usageError(TrainText::tr("--start-from begins a new model; %1 exists and --resume continues it: pass one of the two")
                               .arg(parser.value(model)));
+    if (parser.isSet(startFrom) && parser.isSet(randomWeights))
+        return usageError(TrainText::tr("--start-from and --random-weights are two starts: pass one of the two"));
     request.startFrom = parser.value(startFrom).toStdString();
+    request.shippedStart = !parser.isSet(randomWeights);
 
     auto cut = loadCut(parser.positionalArguments().front().toStdString());
     if (!cut.ok())

@@ -46,6 +46,7 @@ struct ModelTrainingOptions {
     // (fp32 ↔ bf16), scored as a method of its own.
     bool otherPrecision = false;
     std::filesystem::path startFrom; // TrainingRequest::startFrom
+    bool shippedStart = true;        // TrainingRequest::shippedStart
 };
 
 // Another name for an interpolator, so that one network generating in two
@@ -103,6 +104,7 @@ Result<TrainedModel> trainModelForEvaluation(const std::vector<cv::Mat> &cutDraw
     request.maxSeconds = options.maxSeconds;
     request.device = options.device;
     request.startFrom = options.startFrom;
+    request.shippedStart = options.shippedStart;
 
     TerminalProgress bar(options.progress);
     TrainingCallbacks callbacks;
@@ -261,7 +263,8 @@ int runEvaluate(const QStringList &arguments)
     const QCommandLineOption baselinesOnly(QStringLiteral("baselines-only"), EvalText::tr("Score only the baselines (no training)."));
     const QCommandLineOption motionOnly(QStringLiteral("motion-only"), EvalText::tr("Score the default preset's inbetweens from motion alone, with the baselines (no training)."));
     const QCommandLineOption startFrom(QStringLiteral("start-from"), EvalText::tr("Start the model from the weights of FILE (a model of the same preset) instead of random ones."), QStringLiteral("FILE"));
-    parser.addOptions({minutes, preset, device, threads, progress, json, factor, comparePrecision, baselinesOnly, motionOnly, startFrom});
+    const QCommandLineOption randomWeights(QStringLiteral("random-weights"), EvalText::tr("Start from random weights also where a short line-art cut would start from the line-art model shipped with the app."));
+    parser.addOptions({minutes, preset, device, threads, progress, json, factor, comparePrecision, baselinesOnly, motionOnly, startFrom, randomWeights});
     if (auto code = parseOrExit(parser, arguments, EvalText::tr("Hold-out evaluation: train on part of a real sequence, predict the frames left out, score the model and the baselines.")))
         return *code;
     if (parser.positionalArguments().size() != 1)
@@ -350,6 +353,7 @@ int runEvaluate(const QStringList &arguments)
         trainingOptions.progress = *style;
         trainingOptions.otherPrecision = parser.isSet(comparePrecision);
         trainingOptions.startFrom = parser.value(startFrom).toStdString();
+        trainingOptions.shippedStart = !parser.isSet(randomWeights);
         printError(EvalText::tr("Training the model on the %1 cut drawings for %2 min (preset %3, %4 mode, %5)")
                        .arg(cut.count()).arg(trainMinutes).arg(presetName,
                             QString::fromLatin1(modeName(settings->mode)), QString::fromStdString(dev->str())));
@@ -512,6 +516,8 @@ int runEvaluate(const QStringList &arguments)
             training[QStringLiteral("device")] = QString::fromStdString(dev->str());
             if (parser.isSet(startFrom))
                 training[QStringLiteral("start_from")] = parser.value(startFrom);
+            if (parser.isSet(randomWeights))
+                training[QStringLiteral("random_weights")] = true;
         }
         root[QStringLiteral("pixel_block")] = pixelBlock; // 1: not averaged over blocks
         if (motionAlone) {

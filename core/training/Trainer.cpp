@@ -9,6 +9,7 @@
 #include "generation/PixelGrid.h"
 #include "training/Loss.h"
 #include "training/Precision.h"
+#include "training/ShippedModel.h"
 #include "util/Text.h"
 
 #include <QCoreApplication>
@@ -314,8 +315,13 @@ Status runTraining(const TrainingRequest &request, TrainingControl &control, con
         info.imageWidth = imageSize.width;
         info.imageHeight = imageSize.height;
 
+        const std::vector<Triplet> cutTriplets = paperTriplets(int(request.drawings->size()));
+        const bool checksRefinement = settings.alignInputs && settings.network.residual;
+        const TripletSplit split = checksRefinement ? splitForRefinementCheck(cutTriplets) : TripletSplit{cutTriplets, {}};
+
         torch::manual_seed(settings.seed);
         InbetweenNet net(settings.network);
+        std::filesystem::path startedFrom;
         if (resumeFrom) {
             auto restored = resumeFrom->restoreModel(request.device);
             if (!restored.ok())
@@ -325,7 +331,18 @@ Status runTraining(const TrainingRequest &request, TrainingControl &control, con
             Status started = copyWeightsFrom(request.startFrom, settings.network, net);
             if (!started.ok())
                 return started;
+            startedFrom = request.startFrom;
             note(TrainerText::tr("Starting from the weights of %1").arg(displayPath(request.startFrom)));
+        } else if (request.shippedStart && checksRefinement && split.heldOut.empty() && settings.network.eraseOnly) {
+            // A network of another shape (a narrower one, say) has no
+            // shipped start and begins from random weights as it would.
+            const std::filesystem::path shipped = shippedLineArtModel();
+            if (!shipped.empty() && copyWeightsFrom(shipped, settings.network, net).ok()) {
+                startedFrom = shipped;
+                note(TrainerText::tr("Starting from the line-art model shipped with the app (%1), trained beforehand on "
+                                     "synthetic drawings")
+                         .arg(QString::fromStdString(shipped.string())));
+            }
         }
         net->to(request.device);
         net->train();
@@ -342,15 +359,12 @@ Status runTraining(const TrainingRequest &request, TrainingControl &control, con
         aug.rotationProbability = settings.rotationProbability;
         aug.crop = cv::Size(std::min(roundUp16(settings.cropWidth), roundUp16(imageSize.width)),
                             std::min(roundUp16(settings.cropHeight), roundUp16(imageSize.height)));
-        const std::vector<Triplet> cutTriplets = paperTriplets(int(request.drawings->size()));
-        const bool checksRefinement = settings.alignInputs && settings.network.residual;
-        const TripletSplit split = checksRefinement ? splitForRefinementCheck(cutTriplets) : TripletSplit{cutTriplets, {}};
         // A start model has learned none of a short cut: checked on the
         // cut's own motion triplets, it is kept as it is, since training on
         // them would leave none unseen to check on. A resumed model that was checked so
         // (triplets checked, none held out) stays untrained too.
         const bool keepsStartModel = checksRefinement && split.heldOut.empty()
-                                     && (resumeFrom ? info.refinementTriplets > 0 : !request.startFrom.empty());
+                                     && (resumeFrom ? info.refinementTriplets > 0 : !startedFrom.empty());
         std::vector<Triplet> checkedTriplets = split.heldOut;
         if (keepsStartModel)
             std::copy_if(cutTriplets.begin(), cutTriplets.end(), std::back_inserter(checkedTriplets),

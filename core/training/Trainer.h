@@ -49,6 +49,12 @@ struct TrainingRequest {
     // start model is checked on the cut's own triplets and not trained
     // (RefinementCheck).
     std::filesystem::path startFrom;
+    // Without startFrom, a new line-art model of the aligned preset on a
+    // cut too short for the check's held-out triplets starts from the
+    // line-art model shipped with the app (ShippedModel.h) when it has this
+    // run's network, and is kept as it is after the check. False: random
+    // weights there too.
+    bool shippedStart = true;
     int64_t targetIterations = 0; // total for the model; 0 = no limit
     double maxSeconds = 0;        // this run's wall time; 0 = no limit
     torch::Device device = torch::kCPU;

@@ -62,8 +62,22 @@ private Q_SLOTS:
         const QString cut = dir.filePath(QStringLiteral("カット 1"));
         test::writeCut(cut.toStdString(), test::movingDisc({40, 36}, 4, 3, 4));
         const QString model = dir.filePath(QStringLiteral("model.ibm"));
-        auto r = test::runCli({QStringLiteral("train"), cut, QStringLiteral("--model"), model, QStringLiteral("--iterations"),
+        // By default a cut this short starts from the line-art model shipped
+        // with the app, checks it on its own drawings and keeps it untrained.
+        const QString shipped = dir.filePath(QStringLiteral("shipped.ibm"));
+        auto r = test::runCli({QStringLiteral("train"), cut, QStringLiteral("--model"), shipped, QStringLiteral("--iterations"),
                                QStringLiteral("6"), QStringLiteral("--progress"), QStringLiteral("json")});
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+        QVERIFY2(r.err.contains(QStringLiteral("shipped with the app")) && r.err.contains(QStringLiteral("kept as it is"))
+                     && r.out.contains(QStringLiteral("\"iteration\":0")) && !r.out.contains(QStringLiteral("\"iteration\":1")),
+                 qPrintable(r.err + r.out));
+        r = test::runCli({QStringLiteral("train"), cut, QStringLiteral("--model"), dir.filePath(QStringLiteral("two-starts.ibm")),
+                          QStringLiteral("--random-weights"), QStringLiteral("--start-from"), shipped});
+        QCOMPARE(r.exitCode, 2);
+
+        // Asked for random weights, it trains.
+        r = test::runCli({QStringLiteral("train"), cut, QStringLiteral("--model"), model, QStringLiteral("--iterations"),
+                          QStringLiteral("6"), QStringLiteral("--progress"), QStringLiteral("json"), QStringLiteral("--random-weights")});
         QVERIFY2(r.exitCode == 0, qPrintable(r.err));
         // One JSON object per line with the fields scripts rely on.
         const QStringList lines = r.out.split(QLatin1Char('\n'), Qt::SkipEmptyParts);

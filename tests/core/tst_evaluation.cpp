@@ -279,8 +279,11 @@ private Q_SLOTS:
         QTemporaryDir dir;
         test::writeCut(dir.path().toStdString(), test::movingDisc({48, 32}, 5, 2, 4));
         const QString json = dir.filePath(QStringLiteral("report.json"));
+        // Random weights: the shipped line-art start would keep its model
+        // untrained on a cut this short.
         const auto r = test::runCli({QStringLiteral("evaluate"), dir.path(), QStringLiteral("--minutes"), QStringLiteral("0.05"),
-                                     QStringLiteral("--json"), json, QStringLiteral("--progress"), QStringLiteral("none")});
+                                     QStringLiteral("--json"), json, QStringLiteral("--progress"), QStringLiteral("none"),
+                                     QStringLiteral("--random-weights")});
         QVERIFY2(r.exitCode == 0, qPrintable(r.err));
         QFile f(json);
         QVERIFY(f.open(QIODevice::ReadOnly));
@@ -288,6 +291,7 @@ private Q_SLOTS:
         const QJsonObject training = root.value(QStringLiteral("training")).toObject();
         QVERIFY(training.value(QStringLiteral("trained")).toBool());
         QVERIFY(training.value(QStringLiteral("iterations")).toDouble() >= 1);
+        QVERIFY(training.value(QStringLiteral("random_weights")).toBool());
         const QJsonArray methods = root.value(QStringLiteral("methods")).toArray();
         // The model, the aligned preset's motion alone, three baselines.
         QCOMPARE(methods.size(), 5);

@@ -8,6 +8,7 @@
 #include "generation/PixelGrid.h"
 #include "training/Checkpoint.h"
 #include "training/Trainer.h"
+#include "training/ShippedModel.h"
 
 #include <QTemporaryDir>
 #include <QtTest>
@@ -374,6 +375,71 @@ private Q_SLOTS:
         QCOMPARE(trained->info().iteration, int64_t(3));
         QCOMPARE(trained->info().refinementTriplets, 0);
         QVERIFY(!trained->info().refinementAccepted);
+    }
+
+    // Without a start model, a new line-art model of the aligned preset on
+    // a cut too short to check a correction learned from it starts from the
+    // line-art model shipped with the app and keeps it after the check.
+    // Asked for random weights, with a network of another width, on a cut
+    // long enough to check, or on cels, it starts from random weights and
+    // trains, as before.
+    void shortLineArtCutStartsFromTheShippedModel()
+    {
+        const fs::path shipped = shippedLineArtModel();
+        QVERIFY2(!shipped.empty(), "resources/models/synthetic-line.ibm is missing");
+        auto shippedModel = Checkpoint::read(shipped);
+        QVERIFY2(shippedModel.ok(), shippedModel.status().message.c_str());
+        QVERIFY(shippedModel->info().settings.network.eraseOnly);
+
+        QTemporaryDir dir;
+        TrainingSettings s = *presetSettings("aligned");
+        s.mode = DrawingMode::Scan;
+        s.cropWidth = s.cropHeight = 48;
+        s.batchSize = 2;
+        s.checkpointIntervalSeconds = 1e6;
+        auto train = [&](const std::vector<cv::Mat> &cut, const TrainingSettings &settings, bool shippedStart, const QString &name,
+                         std::vector<std::string> *notes) {
+            TrainingRequest r;
+            r.drawings = std::make_shared<const std::vector<cv::Mat>>(cut);
+            r.settings = settings;
+            r.checkpointPath = dir.filePath(name).toStdString();
+            r.targetIterations = 2;
+            r.shippedStart = shippedStart;
+            TrainingCallbacks cb;
+            cb.onNote = [notes](const std::string &n) { notes->push_back(n); };
+            TrainingControl control;
+            const Status status = runTraining(r, control, cb);
+            return status.ok() ? Checkpoint::read(r.checkpointPath) : Result<Checkpoint>(status);
+        };
+        auto saysShipped = [&](const std::vector<std::string> &notes) {
+            return std::any_of(notes.begin(), notes.end(), [&](const std::string &n) { return n.find(shipped.string()) != std::string::npos; });
+        };
+
+        std::vector<std::string> notes;
+        auto kept = train(slowingRing(), s, true, QStringLiteral("short.ibm"), &notes);
+        QVERIFY2(kept.ok(), kept.status().message.c_str());
+        QVERIFY(saysShipped(notes));
+        QCOMPARE(kept->info().iteration, int64_t(0));
+        QCOMPARE(kept->info().refinementTriplets, 4);
+        const auto a = (*shippedModel->restoreModel(torch::kCPU))->named_parameters();
+        const auto b = (*kept->restoreModel(torch::kCPU))->named_parameters();
+        for (const auto &p : a)
+            QVERIFY2(torch::equal(p.value(), b[p.key()]), p.key().c_str());
+
+        auto trainsFromRandom = [&](const std::vector<cv::Mat> &cut, const TrainingSettings &settings, bool shippedStart,
+                                    const QString &name) {
+            std::vector<std::string> n;
+            auto m = train(cut, settings, shippedStart, name, &n);
+            return m.ok() && !saysShipped(n) && m->info().iteration == 2;
+        };
+        QVERIFY(trainsFromRandom(slowingRing(), s, false, QStringLiteral("random.ibm")));
+        TrainingSettings narrow = s;
+        narrow.network.shape.width = 0.125;
+        QVERIFY(trainsFromRandom(slowingRing(), narrow, true, QStringLiteral("narrow.ibm")));
+        QVERIFY(trainsFromRandom(test::movingDisc({64, 48}, 9, 3, 5), s, true, QStringLiteral("long.ibm")));
+        TrainingSettings cel = s;
+        cel.mode = DrawingMode::Cel;
+        QVERIFY(trainsFromRandom(slowingRing(), cel, true, QStringLiteral("cel.ibm")));
     }
 
     void startFromRefusesAnotherNetwork()

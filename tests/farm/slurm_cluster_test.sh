@@ -192,7 +192,10 @@ ROOT="$T/エピソード 'ep 1' \$(touch pwned-root)"
 
 # --- submit --------------------------------------------------------------
 cd -- "$T/work" || fail "no work folder"
-out=$("$IB" farm submit "${CUTS[@]}" --out "$ROOT" --minutes "$(awk -v s="$SECONDS_PER_CUT" 'BEGIN {print s / 60}')" --factor 4 \
+# The quick preset: cuts of four line drawings would start from the
+# shipped line-art model with the aligned preset and keep it untrained,
+# and this test follows training through a kill and a resume.
+out=$("$IB" farm submit "${CUTS[@]}" --out "$ROOT" --preset quick --minutes "$(awk -v s="$SECONDS_PER_CUT" 'BEGIN {print s / 60}')" --factor 4 \
     --cpus-per-job 1 --threads 1 --partition debug --time-limit 10 2>"$T/log/submit.err") ||
     fail "farm submit failed: $(cat "$T/log/submit.err")"
 JOB=$(printf '%s\n' "$out" | tail -n 1)

@@ -135,6 +135,10 @@ private:
     }
 
 private Q_SLOTS:
+    // Every episode here trains the quick preset: its cuts of three and four
+    // line drawings would start from the shipped line-art model with the
+    // aligned preset and keep it untrained, and these tests follow training
+    // through kills and resumes.
     void initTestCase()
     {
         QVERIFY(m_tmp.isValid());
@@ -209,7 +213,7 @@ private Q_SLOTS:
     void dryRunScriptNamesNoPath()
     {
         const QString root = path(QStringLiteral("episode dry $(touch pwned-root) 'x'"));
-        const Run r = run({QStringLiteral("farm"), QStringLiteral("submit"), m_cut1, m_cut2, m_cut3, QStringLiteral("--out"), root,
+        const Run r = run({QStringLiteral("farm"), QStringLiteral("submit"), QStringLiteral("--preset"), QStringLiteral("quick"), m_cut1, m_cut2, m_cut3, QStringLiteral("--out"), root,
                            QStringLiteral("--iterations"), QStringLiteral("4"), QStringLiteral("--dry-run"),
                            QStringLiteral("--partition"), QStringLiteral("gpu-a100"), QStringLiteral("--gpus-per-job"), QStringLiteral("2"),
                            QStringLiteral("--time-limit"), QStringLiteral("90"), QStringLiteral("--max-running"), QStringLiteral("20")});
@@ -239,11 +243,11 @@ private Q_SLOTS:
             QCOMPARE(info.value(QStringLiteral("source")).toString(), cut.source);
         }
         // A hostile partition name could end the #SBATCH line.
-        const Run bad = run({QStringLiteral("farm"), QStringLiteral("submit"), m_cut1, QStringLiteral("--out"), path(QStringLiteral("bad")),
+        const Run bad = run({QStringLiteral("farm"), QStringLiteral("submit"), QStringLiteral("--preset"), QStringLiteral("quick"), m_cut1, QStringLiteral("--out"), path(QStringLiteral("bad")),
                              QStringLiteral("--dry-run"), QStringLiteral("--partition"), QStringLiteral("gpu\ntouch pwned")});
         QCOMPARE(bad.exitCode, 2);
         // Another episode in the same folder would mix files.
-        const Run other = run({QStringLiteral("farm"), QStringLiteral("submit"), m_cut1, QStringLiteral("--out"), root, QStringLiteral("--dry-run")});
+        const Run other = run({QStringLiteral("farm"), QStringLiteral("submit"), QStringLiteral("--preset"), QStringLiteral("quick"), m_cut1, QStringLiteral("--out"), root, QStringLiteral("--dry-run")});
         QCOMPARE(other.exitCode, 3);
     }
 
@@ -251,7 +255,7 @@ private Q_SLOTS:
     {
         QFile::remove(path(QStringLiteral("fake.log")));
         const QString root = path(QStringLiteral("episode 'sub' `touch pwned-sub`"));
-        const Run r = run({QStringLiteral("farm"), QStringLiteral("submit"), m_cut1, m_cut2, QStringLiteral("--out"), root,
+        const Run r = run({QStringLiteral("farm"), QStringLiteral("submit"), QStringLiteral("--preset"), QStringLiteral("quick"), m_cut1, m_cut2, QStringLiteral("--out"), root,
                            QStringLiteral("--iterations"), QStringLiteral("4"), QStringLiteral("--cpus-per-job"), QStringLiteral("1"),
                            QStringLiteral("--sbatch-option=--comment=$(touch pwned-opt) x")});
         QVERIFY2(r.exitCode == 0, qPrintable(r.err));
@@ -270,7 +274,7 @@ private Q_SLOTS:
 
         // Submitting again while the array is still in the queue would run
         // two tasks on one cut folder: refused (the stand-in squeue says task 2 runs).
-        const Run again = run({QStringLiteral("farm"), QStringLiteral("submit"), m_cut1, m_cut2, QStringLiteral("--out"), root,
+        const Run again = run({QStringLiteral("farm"), QStringLiteral("submit"), QStringLiteral("--preset"), QStringLiteral("quick"), m_cut1, m_cut2, QStringLiteral("--out"), root,
                                QStringLiteral("--iterations"), QStringLiteral("4")});
         QCOMPARE(again.exitCode, 3);
         QVERIFY2(again.err.contains(QStringLiteral("4242_2")), qPrintable(again.err));
@@ -285,7 +289,7 @@ private Q_SLOTS:
     void runTaskTrainsAndGeneratesInItsFolder()
     {
         const QString root = path(QStringLiteral("episode run"));
-        Run r = run({QStringLiteral("farm"), QStringLiteral("submit"), m_cut1, m_cut2, QStringLiteral("--out"), root,
+        Run r = run({QStringLiteral("farm"), QStringLiteral("submit"), QStringLiteral("--preset"), QStringLiteral("quick"), m_cut1, m_cut2, QStringLiteral("--out"), root,
                      QStringLiteral("--iterations"), QStringLiteral("3"), QStringLiteral("--dry-run")});
         QVERIFY2(r.exitCode == 0, qPrintable(r.err));
         auto episode = readEpisode(root);
@@ -352,7 +356,7 @@ private Q_SLOTS:
         QVERIFY(writeXdts(sheetFile.toStdString(), sheet).ok());
 
         const QString root = path(QStringLiteral("episode sheet"));
-        Run r = run({QStringLiteral("farm"), QStringLiteral("submit"), cut, QStringLiteral("--out"), root, QStringLiteral("--factor"),
+        Run r = run({QStringLiteral("farm"), QStringLiteral("submit"), QStringLiteral("--preset"), QStringLiteral("quick"), cut, QStringLiteral("--out"), root, QStringLiteral("--factor"),
                      QStringLiteral("2"), QStringLiteral("--iterations"), QStringLiteral("2"), QStringLiteral("--dry-run")});
         QVERIFY2(r.exitCode == 0, qPrintable(r.err));
         auto episode = readEpisode(root);
@@ -392,7 +396,7 @@ private Q_SLOTS:
         QVERIFY(damaged.open(QIODevice::WriteOnly));
         damaged.write("not a timesheet");
         damaged.close();
-        r = run({QStringLiteral("farm"), QStringLiteral("submit"), broken, QStringLiteral("--out"), path(QStringLiteral("episode broken")),
+        r = run({QStringLiteral("farm"), QStringLiteral("submit"), QStringLiteral("--preset"), QStringLiteral("quick"), broken, QStringLiteral("--out"), path(QStringLiteral("episode broken")),
                  QStringLiteral("--dry-run")});
         QCOMPARE(r.exitCode, 3);
         QVERIFY2(r.err.contains(QStringLiteral("c002.xdts")), qPrintable(r.err));
@@ -402,7 +406,7 @@ private Q_SLOTS:
     void stoppedTaskResumesFromItsCheckpoint()
     {
         const QString root = path(QStringLiteral("episode resume"));
-        Run r = run({QStringLiteral("farm"), QStringLiteral("submit"), m_cut2, QStringLiteral("--out"), root,
+        Run r = run({QStringLiteral("farm"), QStringLiteral("submit"), QStringLiteral("--preset"), QStringLiteral("quick"), m_cut2, QStringLiteral("--out"), root,
                      QStringLiteral("--minutes"), QStringLiteral("0.2"), QStringLiteral("--factor"), QStringLiteral("2"), QStringLiteral("--dry-run")});
         QVERIFY2(r.exitCode == 0, qPrintable(r.err));
         auto episode = readEpisode(root);
@@ -456,7 +460,7 @@ private Q_SLOTS:
     {
         QFile::remove(path(QStringLiteral("fake.log")));
         const QString root = path(QStringLiteral("episode requeue"));
-        Run r = run({QStringLiteral("farm"), QStringLiteral("submit"), m_cut3, QStringLiteral("--out"), root,
+        Run r = run({QStringLiteral("farm"), QStringLiteral("submit"), QStringLiteral("--preset"), QStringLiteral("quick"), m_cut3, QStringLiteral("--out"), root,
                      QStringLiteral("--iterations"), QStringLiteral("100000"), QStringLiteral("--dry-run")});
         QVERIFY2(r.exitCode == 0, qPrintable(r.err));
         auto episode = readEpisode(root);

@@ -660,7 +660,8 @@ private Q_SLOTS:
         QVERIFY(openAndWait(w, cut));
         TrainingPanel *panel = w.trainingPanel();
         QVERIFY(panel->startFromBox()->isEnabled());
-        QVERIFY(panel->startFromModel().isEmpty()); // random weights unless asked
+        QVERIFY(panel->startFromModel().isEmpty()); // the default start unless asked
+        QVERIFY(!panel->randomWeights());
         panel->setPreset(QStringLiteral("aligned"));
         panel->setDevice(QStringLiteral("cpu"));
         panel->setBudgetMinutes(0);
@@ -676,8 +677,14 @@ private Q_SLOTS:
                  qPrintable(outcome.message));
         QVERIFY(!QFileInfo::exists(w.session().checkpointPath));
 
-        // Random weights train; then the cut has its own model to continue.
+        // Random weights train, also on a cut this short (the default would
+        // start from the shipped line-art model); then the cut has its own
+        // model to continue.
         panel->setStartFromModel(QString());
+        QVERIFY(!panel->randomWeights());
+        panel->startFromBox()->setCurrentIndex(panel->startFromBox()->findData(QStringLiteral("random")));
+        QVERIFY(panel->randomWeights());
+        QVERIFY(panel->startFromModel().isEmpty());
         QTest::mouseClick(panel->startButton(), Qt::LeftButton);
         QVERIFY(finished.wait(300000));
         outcome = finished.takeFirst().first().value<TrainingOutcome>();

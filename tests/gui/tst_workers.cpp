@@ -72,6 +72,7 @@ private Q_SLOTS:
         job.targetIterations = 2;
         job.checkpointPath = m_dir.filePath(QStringLiteral("model.pt"));
         job.previewIntervalSeconds = 0.001;
+        job.shippedStart = false; // the shipped line-art start would not train a cut this short
         bool offThread = false;
         int previews = 0;
         connect(&worker, &TrainingWorker::progress, this, [&](const TrainingUpdate &) { offThread |= QThread::currentThread() != thread(); });

@@ -51,6 +51,7 @@ expect=(
     /usr/share/inbetween-studio/sample_cut/A0001.png
     /usr/share/inbetween-studio/sample_cut/A0009.png
     /usr/share/inbetween-studio/sample_cut/sample.xdts
+    /usr/share/inbetween-studio/models/synthetic-line.ibm
 )
 if $gui; then
     expect+=(
@@ -131,3 +132,14 @@ echo "Japanese usage: $(echo "$usage" | head -1)"
     || { cat "$work/train.log" >&2; fail "training one iteration on the installed sample cut"; }
 [ -s "$work/sample.ibm" ] || fail "no model written"
 echo "trained one iteration on the installed sample cut"
+
+# A line-art cut too short to check a correction learned from it starts
+# from the installed line-art model (not the copy in the source tree).
+mkdir -p "$work/short_cut"
+cp "$root/usr/share/inbetween-studio/sample_cut/A000"[1-5].png "$work/short_cut/"
+"$root/usr/bin/inbetween" train "$work/short_cut" --model "$work/short.ibm" \
+    --iterations 1 --threads 1 --progress none > "$work/short.log" 2>&1 \
+    || { cat "$work/short.log" >&2; fail "training the five-drawing cut"; }
+grep -qF "$root/usr/share/inbetween-studio/models/synthetic-line.ibm" "$work/short.log" \
+    || { cat "$work/short.log" >&2; fail "the five-drawing cut did not start from the installed line-art model"; }
+echo "a short line-art cut starts from the installed line-art model"
