@@ -17,7 +17,6 @@
 #include <algorithm>
 #include <chrono>
 #include <deque>
-#include <iterator>
 
 namespace ib {
 
@@ -365,11 +364,14 @@ Status runTraining(const TrainingRequest &request, TrainingControl &control, con
         // (triplets checked, none held out) stays untrained too.
         const bool keepsStartModel = checksRefinement && split.heldOut.empty()
                                      && (resumeFrom ? info.refinementTriplets > 0 : !startedFrom.empty());
-        std::vector<Triplet> checkedTriplets = split.heldOut;
-        if (keepsStartModel)
-            std::copy_if(cutTriplets.begin(), cutTriplets.end(), std::back_inserter(checkedTriplets),
-                         [](const Triplet &t) { return t.first != t.last; });
-        const auto prepared = trainingImages(request.drawings, split.training, settings);
+        // Kept untrained, the cut's motion triplets are only checked
+        // (refinementCases moves their pairs); the sampler, which is never
+        // drawn from, gets the identity triplets, which need no moving, so
+        // the pairs are not moved a second time for nothing.
+        std::vector<Triplet> checkedTriplets = split.heldOut, trainedTriplets;
+        for (const Triplet &t : split.training)
+            (keepsStartModel && t.first != t.last ? checkedTriplets : trainedTriplets).push_back(t);
+        const auto prepared = trainingImages(request.drawings, trainedTriplets, settings);
         const std::shared_ptr<const std::vector<cv::Mat>> images = prepared.first;
         const std::vector<Triplet> &triplets = prepared.second;
         const std::vector<RefinementCase> checkCases = refinementCases(*request.drawings, checkedTriplets, settings);
