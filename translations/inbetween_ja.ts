@@ -67,9 +67,9 @@
         <translation>ネットワークの補正は使いません。カットが短く、学習から外した絵で補正を確かめられないためです。中割りは、動きに沿って移動した絵から作ります。</translation>
     </message>
     <message numerus="yes">
-        <source>%1 against %2 for the drawings moved along the motion, on %n held-out inbetween(s)</source>
+        <source>%1 against %2 for the drawings moved along the motion, on %n inbetween(s) of the cut that it did not learn from</source>
         <translation>
-            <numerusform>学習から外した中割り %n 枚でのスコアは %1（動きに沿って移動しただけの絵は %2）</numerusform>
+            <numerusform>学習に使っていないこのカットの中割り %n 枚でのスコアは %1（動きに沿って移動しただけの絵は %2）</numerusform>
         </translation>
     </message>
     <message>

@@ -181,7 +181,8 @@ QString correctionUseText(const CheckpointInfo &info)
     if (info.refinementTriplets == 0)
         return CheckpointText::tr("The network's correction is not used: the cut is too short to check it on drawings "
                                   "held out of training. Inbetweens come from the drawings moved along the motion.");
-    const QString scores = CheckpointText::tr("%1 against %2 for the drawings moved along the motion, on %n held-out inbetween(s)",
+    const QString scores = CheckpointText::tr("%1 against %2 for the drawings moved along the motion, on %n inbetween(s) "
+                                              "of the cut that it did not learn from",
                                               nullptr, info.refinementTriplets)
                                .arg(info.refinementScore, 0, 'g', 4)
                                .arg(info.baseScore, 0, 'g', 4);

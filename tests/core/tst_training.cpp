@@ -722,7 +722,7 @@ private Q_SLOTS:
         info.baseScore = 3.27;
         QString text = QString::fromStdString(describeCorrectionUse(info));
         QVERIFY2(text.contains(QStringLiteral("not used")) && text.contains(QStringLiteral("332.1 against 3.27"))
-                     && text.contains(QStringLiteral("3 held-out inbetween")),
+                     && text.contains(QStringLiteral("on 3 inbetween(s) of the cut that it did not learn from")),
                  qPrintable(text));
         info.refinementAccepted = true;
         info.refinementScore = 0.0049;
@@ -730,7 +730,7 @@ private Q_SLOTS:
         info.refinementTriplets = 1;
         text = QString::fromStdString(describeCorrectionUse(info));
         QVERIFY2(text.contains(QStringLiteral("is used")) && text.contains(QStringLiteral("0.0049 against 0.0085"))
-                     && text.contains(QStringLiteral("1 held-out inbetween")),
+                     && text.contains(QStringLiteral("on 1 inbetween(s) of the cut that it did not learn from")),
                  qPrintable(text));
         info.refinementTriplets = 0;
         text = QString::fromStdString(describeCorrectionUse(info));
