@@ -115,10 +115,15 @@ DrawingMode detectMode(const Cut &cut)
 {
     // Fraction of pixels that are neither paper nor ink: saturated colour or
     // mid-tone fills. Line art keeps this small (anti-aliased edges only).
+    // Every fourth pixel is sampled, not averaged with its neighbours: an
+    // average mixes close thin lines with the paper between them into the
+    // mid-tones of a fill (on the shared sequences averaging put a line-art
+    // cut at 10.5 %, over the threshold, and sampling at 6.3 %, while
+    // the colour ones stay at 12.5 % and more).
     double filled = 0, total = 0;
     for (const cv::Mat &d : cut.drawings) {
         cv::Mat small;
-        cv::resize(d, small, cv::Size(), 0.25, 0.25, cv::INTER_AREA);
+        cv::resize(d, small, cv::Size(), 0.25, 0.25, cv::INTER_NEAREST);
         for (int y = 0; y < small.rows; ++y) {
             const cv::Vec3f *row = small.ptr<cv::Vec3f>(y);
             for (int x = 0; x < small.cols; ++x) {

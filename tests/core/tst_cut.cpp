@@ -207,6 +207,18 @@ private Q_SLOTS:
             cels.drawings.push_back(m);
         }
         QCOMPARE(detectMode(cels), DrawingMode::Cel);
+
+        // Close thin lines (hatching, a dense drawing at a small size) are
+        // line art: one-pixel black lines three pixels apart, which an
+        // average over 4×4 blocks would turn into a mid-grey fill.
+        Cut hatching;
+        for (int i = 0; i < 3; ++i) {
+            cv::Mat m(64, 64, CV_32FC3, cv::Scalar(1, 1, 1));
+            for (int x = i; x < 64; x += 3)
+                m.col(x).setTo(cv::Scalar::all(0));
+            hatching.drawings.push_back(m);
+        }
+        QCOMPARE(detectMode(hatching), DrawingMode::Scan);
     }
 
     // Padding is white at right/bottom to multiples of 16; cropping restores.
