@@ -501,6 +501,13 @@ AlignedPair MotionAligner::celsAlong(const cv::Mat &first, const cv::Mat &second
 namespace {
 constexpr size_t kMaxCalibrationTriplets = 6;
 constexpr double kSwitchMargin = 0.95; // another candidate must be 5 % better than the default
+// Cels with nothing to calibrate on (two drawings, say: two keys at ×4):
+// the flow blended ¾ with the cross-fade. On twelve two-drawing synthetic
+// cel cuts of our own at ×4 (make-synthetic-sequence --style cel, seeds
+// 300-311, motion 0.02-0.06) share ¾ scored +0.45 dB over the best
+// baseline against +0.33 for the flow alone, −0.51 for ½ and −1.90 for ¼
+// (docs/quality.md, "Cels with nothing to calibrate on").
+constexpr double kUncalibratedCelWarpShare = 0.75;
 
 // `count` of `items`, spread evenly over them.
 std::vector<size_t> spreadOver(const std::vector<size_t> &items, size_t count)
@@ -583,6 +590,8 @@ MotionSettings calibrateMotion(const std::vector<cv::Mat> &drawings, DrawingMode
     if (starts.empty()) {
         MotionSettings fallback = flows.front();
         fallback.arcs = true; // as every moving pick, unless the cut shows otherwise
+        if (mode != DrawingMode::Scan)
+            fallback.warpShare = kUncalibratedCelWarpShare;
         return fallback;
     }
     const std::vector<size_t> checked = spreadOver(starts, kMaxCalibrationTriplets);

@@ -636,13 +636,19 @@ private Q_SLOTS:
         QVERIFY(calibrateMotion(moving, DrawingMode::Scan).flow != MotionFlow::Hold);
         const std::vector<cv::Mat> held{ring(30), ring(30), ring(50), ring(50), ring(70)};
         QCOMPARE(int(calibrateMotion(held, DrawingMode::Scan).flow), int(MotionFlow::Hold));
-        // Nothing to learn from (all drawings alike): the default, for line
-        // art the fused flows, for cels the flow on a 0.5 % blur.
-        const std::vector<cv::Mat> still{ring(30), ring(30), ring(30)};
-        QCOMPARE(int(calibrateMotion(still, DrawingMode::Scan).flow), int(MotionFlow::Fused));
-        const MotionSettings d = calibrateMotion(still, DrawingMode::Cel);
-        QCOMPARE(int(d.flow), int(MotionFlow::Blur));
-        QCOMPARE(d.blur, 0.005);
+        // Nothing to learn from (all drawings alike, or only two): the
+        // default, for line art the fused flows moved whole, for cels the
+        // flow on a 0.5 % blur blended ¾ with the cross-fade.
+        for (const std::vector<cv::Mat> &uncalibrated : {std::vector<cv::Mat>{ring(30), ring(30), ring(30)},
+                                                         std::vector<cv::Mat>{ring(30), ring(50)}}) {
+            const MotionSettings line = calibrateMotion(uncalibrated, DrawingMode::Scan);
+            QCOMPARE(int(line.flow), int(MotionFlow::Fused));
+            QCOMPARE(line.warpShare, 1.0);
+            const MotionSettings d = calibrateMotion(uncalibrated, DrawingMode::Cel);
+            QCOMPARE(int(d.flow), int(MotionFlow::Blur));
+            QCOMPARE(d.blur, 0.005);
+            QCOMPARE(d.warpShare, 0.75);
+        }
     }
 
     // Two vertical lines 200 px apart, the left moving 6 px right and the
