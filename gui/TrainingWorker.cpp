@@ -80,7 +80,7 @@ bool TrainingWorker::start(const TrainingJob &job)
     request.resume = job.resume && QFileInfo::exists(job.checkpointPath);
     if (!request.resume)
         request.startFrom = job.startFrom.toStdString();
-        request.shippedStart = job.shippedStart;
+    request.shippedStart = job.shippedStart;
     request.targetIterations = job.targetIterations;
     request.maxSeconds = job.maxSeconds;
     request.previewIntervalSeconds = job.previewIntervalSeconds;
