@@ -36,7 +36,7 @@ struct CheckpointInfo {
     // returns the motion alone. Always true for the paper's presets.
     bool refinementAccepted = true;
     int refinementTriplets = 0;  // held-out triplets the check ran on (0: none; older files: on training triplets)
-    double refinementScore = -1; // the check's figures (chamfer ×1e5 or MSE), −1: not checked
+    double refinementScore = -1; // the check's figures (chamfer ×1e5, or the MSE's geometric mean for cels), −1: not checked
     double baseScore = -1;
 };
 

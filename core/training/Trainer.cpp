@@ -16,6 +16,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <deque>
 
 namespace ib {
@@ -224,6 +225,11 @@ std::vector<RefinementCase> refinementCases(const std::vector<cv::Mat> &drawings
     return cases;
 }
 
+namespace {
+// The squared error of a PSNR of kPsnrCapDb, where evaluation stops counting.
+const double kSmallestCheckedMse = std::pow(10.0, -kPsnrCapDb / 10.0);
+} // namespace
+
 RefinementCheck checkRefinement(InbetweenNet &net, const std::vector<RefinementCase> &cases, const TrainingSettings &settings,
                                 torch::Device device)
 {
@@ -233,12 +239,20 @@ RefinementCheck checkRefinement(InbetweenNet &net, const std::vector<RefinementC
     InferenceOptions options;
     options.mode = settings.mode; // the cases are moved already
     NetworkInterpolator model(net, device, settings.precision, TilingSettings{}, options);
+    // Line art: the chamfer distance, averaged. Cels: the squared error's
+    // geometric mean, which ranks as the mean PSNR over the inbetweens does
+    // (colour is judged by it): an arithmetic mean is the triplets with the
+    // most motion, and a correction that adds faint noise where the
+    // drawings barely move passed it and lost 15-20 dB on those frames
+    // (synfig_eye_open, docs/quality.md "The check on cels, triplet by triplet").
+    const bool lineArt = settings.mode == DrawingMode::Scan;
     auto score = [&](const cv::Mat &predicted, const cv::Mat &target) {
-        if (settings.mode == DrawingMode::Scan)
+        if (lineArt)
             return chamferTerms(predicted, target, kLineThreshold).chamfer() * kChamferScale;
         cv::Mat diff;
         cv::subtract(predicted, target, diff, cv::noArray(), CV_64F);
-        return diff.dot(diff) / double(diff.total() * size_t(diff.channels()));
+        const double mse = diff.dot(diff) / double(diff.total() * size_t(diff.channels()));
+        return std::log(std::max(mse, kSmallestCheckedMse));
     };
     check.network = check.base = 0;
     for (const RefinementCase &c : cases) {
@@ -250,6 +264,10 @@ RefinementCheck checkRefinement(InbetweenNet &net, const std::vector<RefinementC
     check.triplets = int(cases.size());
     check.network /= double(cases.size());
     check.base /= double(cases.size());
+    if (!lineArt) {
+        check.network = std::exp(check.network);
+        check.base = std::exp(check.base);
+    }
     check.accepted = check.network < check.base && !settings.erasesFromHeldDrawings();
     net->train();
     return check;

@@ -103,7 +103,8 @@ Status runTraining(const TrainingRequest &request, TrainingControl &control, con
 // the 1/2 frame generation makes with the correction against the one it
 // makes without it (the motion alone, along arcs where the model's motion
 // has them), scored as inbetweens are judged: chamfer distance at the line
-// threshold for line art, squared error for cels. Held out, because on the
+// threshold for line art (averaged), squared error for cels (its geometric
+// mean, which ranks as the mean PSNR over inbetweens). Held out, because on the
 // triplets it trains on a correction always looks better than it is: a
 // squared error falls there while real inbetweens get worse (measured on
 // colour cuts, docs/quality.md). A cut too short to spare triplets (fewer

@@ -469,7 +469,7 @@ private Q_SLOTS:
     }
 
     // The refinement check keeps the network only where it beats its base.
-    // Cels (squared error): the target is grey 0.5, both moved drawings
+    // Cels (squared error, geometric mean): the target is grey 0.5, both moved drawings
     // white and so is the frame made without the correction (MSE 0.25); a
     // network whose output bias is −0.5 returns exactly the target and must
     // be accepted. Line art (chamfer): the frame without the correction is
@@ -495,7 +495,23 @@ private Q_SLOTS:
             const RefinementCheck c = checkRefinement(net, celCase, s, torch::kCPU);
             QVERIFY2(c.accepted, qPrintable(QStringLiteral("%1 vs %2").arg(c.network).arg(c.base)));
             QVERIFY(std::abs(c.base - 0.25) < 1e-6);
-            QVERIFY(c.network < 1e-10);
+            QVERIFY(c.network < 1.0001e-10); // a PSNR of 100 dB, where evaluation stops counting
+        }
+        {
+            // Cels are scored by the squared error's geometric mean, which
+            // ranks as the mean PSNR does. A correction of −0.1 everywhere:
+            // on the grey target it gives 0.9 (MSE 0.16 against 0.25), on a
+            // white target that the motion alone already is, 0.9 too (MSE
+            // 0.01 against 0, counted as 1e-10). Arithmetic means
+            // 0.085 < 0.125 would accept it; geometric ones √(0.16·0.01) =
+            // 0.04 against √(0.25·1e-10) = 5e-6 reject it: faint noise on a
+            // frame that does not move is not an improvement.
+            InbetweenNet net = withOutputBias(s.network, -0.1f);
+            const std::vector<RefinementCase> cases{celCase.front(), {{white, white}, white, white}};
+            const RefinementCheck c = checkRefinement(net, cases, s, torch::kCPU);
+            QVERIFY2(std::abs(c.network - 0.04) < 1e-6 && std::abs(c.base - 5e-6) < 1e-9,
+                     qPrintable(QStringLiteral("%1 vs %2").arg(c.network).arg(c.base)));
+            QVERIFY(!c.accepted);
         }
         s.mode = DrawingMode::Scan;
         s.network.residualFromFirst = true;
