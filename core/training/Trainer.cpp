@@ -225,11 +225,6 @@ std::vector<RefinementCase> refinementCases(const std::vector<cv::Mat> &drawings
     return cases;
 }
 
-namespace {
-// The squared error of a PSNR of kPsnrCapDb, where evaluation stops counting.
-const double kSmallestCheckedMse = std::pow(10.0, -kPsnrCapDb / 10.0);
-} // namespace
-
 RefinementCheck checkRefinement(InbetweenNet &net, const std::vector<RefinementCase> &cases, const TrainingSettings &settings,
                                 torch::Device device)
 {
@@ -246,13 +241,12 @@ RefinementCheck checkRefinement(InbetweenNet &net, const std::vector<RefinementC
     // drawings barely move passed it and lost 15-20 dB on those frames
     // (synfig_eye_open, docs/quality.md "The check on cels, triplet by triplet").
     const bool lineArt = settings.mode == DrawingMode::Scan;
+    // Cels are summed as −PSNR (evaluation's, capped where it stops
+    // counting) and turned back into a squared error at the end.
     auto score = [&](const cv::Mat &predicted, const cv::Mat &target) {
         if (lineArt)
             return chamferTerms(predicted, target, kLineThreshold).chamfer() * kChamferScale;
-        cv::Mat diff;
-        cv::subtract(predicted, target, diff, cv::noArray(), CV_64F);
-        const double mse = diff.dot(diff) / double(diff.total() * size_t(diff.channels()));
-        return std::log(std::max(mse, kSmallestCheckedMse));
+        return -psnr(predicted, target);
     };
     check.network = check.base = 0;
     for (const RefinementCase &c : cases) {
@@ -265,8 +259,8 @@ RefinementCheck checkRefinement(InbetweenNet &net, const std::vector<RefinementC
     check.network /= double(cases.size());
     check.base /= double(cases.size());
     if (!lineArt) {
-        check.network = std::exp(check.network);
-        check.base = std::exp(check.base);
+        check.network = std::pow(10.0, check.network / 10.0);
+        check.base = std::pow(10.0, check.base / 10.0);
     }
     check.accepted = check.network < check.base && !settings.erasesFromHeldDrawings();
     net->train();
