@@ -1835,6 +1835,10 @@ Run &apos;inbetween COMMAND --help&apos; for the options of a command.</source>
         <source>Starting from the line-art model shipped with the app (%1), trained beforehand on synthetic drawings</source>
         <translation>アプリ付属の線画モデル（%1、合成した絵であらかじめ学習済み）から始めます</translation>
     </message>
+    <message>
+        <source>Keeping the weights of iteration %1, the best of the run on the drawings held out of training (%2 against %3 for the last ones)</source>
+        <translation>学習から外した原画で最も良かった反復 %1 の重みを使います（最後の重みの %3 に対して %2）</translation>
+    </message>
 </context>
 <context>
     <name>Xdts</name>

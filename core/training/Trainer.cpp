@@ -225,6 +225,15 @@ std::vector<RefinementCase> refinementCases(const std::vector<cv::Mat> &drawings
     return cases;
 }
 
+namespace {
+// A correction is used where it scores better than the motion alone, and
+// never as erasures from held drawings (RefinementCheck, Trainer.h).
+bool correctionAccepted(double network, double base, const TrainingSettings &settings)
+{
+    return network < base && !settings.erasesFromHeldDrawings();
+}
+} // namespace
+
 RefinementCheck checkRefinement(InbetweenNet &net, const std::vector<RefinementCase> &cases, const TrainingSettings &settings,
                                 torch::Device device)
 {
@@ -262,9 +271,44 @@ RefinementCheck checkRefinement(InbetweenNet &net, const std::vector<RefinementC
         check.network = std::pow(10.0, check.network / 10.0);
         check.base = std::pow(10.0, check.base / 10.0);
     }
-    check.accepted = check.network < check.base && !settings.erasesFromHeldDrawings();
+    check.accepted = correctionAccepted(check.network, check.base, settings);
     net->train();
     return check;
+}
+
+bool BestCheckedWeights::offer(double score, int64_t iteration, InbetweenNet &net)
+{
+    if (score < 0 || score >= m_score)
+        return false;
+    torch::NoGradGuard noGrad;
+    m_weights.clear();
+    for (const torch::Tensor &p : net->parameters())
+        m_weights.push_back(p.detach().clone());
+    for (const torch::Tensor &b : net->buffers())
+        m_weights.push_back(b.detach().clone());
+    m_score = score;
+    m_iteration = iteration;
+    return true;
+}
+
+void BestCheckedWeights::swapWith(InbetweenNet &net)
+{
+    torch::NoGradGuard noGrad;
+    size_t i = 0;
+    auto swapOne = [&](torch::Tensor t) {
+        torch::Tensor current = t.detach().clone();
+        t.copy_(m_weights.at(i));
+        m_weights[i++] = current;
+    };
+    for (const torch::Tensor &p : net->parameters())
+        swapOne(p);
+    for (const torch::Tensor &b : net->buffers())
+        swapOne(b);
+}
+
+double secondsBetweenBestWeightsChecks(double lastCheckSeconds)
+{
+    return std::max(kBestWeightsCheckSeconds, 20.0 * lastCheckSeconds);
 }
 
 bool TrainingControl::waitWhilePaused()
@@ -440,18 +484,48 @@ Status runTraining(const TrainingRequest &request, TrainingControl &control, con
             p.etaSeconds = eta;
             return p;
         };
+        // Where the check has held-out triplets, an erase-only correction
+        // keeps the weights they rank best (BestCheckedWeights): looked for
+        // every kBestWeightsCheckSeconds or so and at every checkpoint, and
+        // those are the weights a checkpoint holds, with the optimizer's
+        // state of the last step. A resumed run goes on from them. A cel
+        // correction keeps its last weights: there the check moved by 2 %
+        // from one look to the next while the real inbetweens gained
+        // steadily, and the best-checked weights of a five-minute run lost
+        // 0.08 dB against the last (frozenbubble_penguin_shoot,
+        // docs/quality.md "The best weights of the run").
+        const bool keepsBestWeights = checksRefinement && settings.network.eraseOnly && !split.heldOut.empty()
+                                      && !checkCases.empty();
+        // The weights training starts from (a start model's, a resumed
+        // run's best, or random ones) are the first candidate.
+        BestCheckedWeights best;
+        if (keepsBestWeights)
+            best.offer(checkRefinement(net, checkCases, settings, request.device).network, info.iteration, net);
+        double lastBestCheck = 0, bestCheckDelay = kBestWeightsCheckSeconds;
+        double lastWeightsScore = -1; // the last weights' own check, for the closing note
         auto checkpoint = [&]() -> Status {
             if (request.checkpointPath.empty())
                 return Status::success();
             info.trainedSeconds = trainedBefore + elapsed();
+            bool savesEarlierWeights = false;
             if (checksRefinement) {
-                const RefinementCheck check = checkRefinement(net, checkCases, settings, request.device);
+                RefinementCheck check = checkRefinement(net, checkCases, settings, request.device);
+                lastWeightsScore = check.network;
+                if (keepsBestWeights && !best.offer(check.network, info.iteration, net) && !best.empty()) {
+                    check.network = best.score();
+                    check.accepted = correctionAccepted(check.network, check.base, settings);
+                    savesEarlierWeights = true;
+                }
                 info.refinementAccepted = check.accepted;
                 info.refinementTriplets = check.triplets;
                 info.refinementScore = check.network;
                 info.baseScore = check.base;
             }
+            if (savesEarlierWeights)
+                best.swapWith(net);
             Status s = saveCheckpoint(request.checkpointPath, net, &optimizer, info);
+            if (savesEarlierWeights)
+                best.swapWith(net);
             if (s.ok()) {
                 savedIteration = info.iteration;
                 lastCheckpoint = elapsed();
@@ -543,6 +617,12 @@ Status runTraining(const TrainingRequest &request, TrainingControl &control, con
                 lastPreview = now;
                 preview();
             }
+            if (keepsBestWeights && now - lastBestCheck >= bestCheckDelay) {
+                const Clock::time_point checkStart = Clock::now();
+                best.offer(checkRefinement(net, checkCases, settings, request.device).network, info.iteration, net);
+                bestCheckDelay = secondsBetweenBestWeightsChecks(secondsSince(checkStart));
+                lastBestCheck = elapsed();
+            }
             if (now - lastCheckpoint >= settings.checkpointIntervalSeconds) {
                 Status s = checkpoint();
                 if (!s.ok())
@@ -554,6 +634,12 @@ Status runTraining(const TrainingRequest &request, TrainingControl &control, con
             if (!s.ok())
                 return s;
         }
+        if (keepsBestWeights && info.refinementAccepted && best.iteration() != info.iteration && lastWeightsScore >= 0)
+            note(TrainerText::tr("Keeping the weights of iteration %1, the best of the run on the drawings held out "
+                                 "of training (%2 against %3 for the last ones)")
+                     .arg(best.iteration())
+                     .arg(best.score(), 0, 'g', 4)
+                     .arg(lastWeightsScore, 0, 'g', 4));
         if (callbacks.onProgress)
             callbacks.onProgress(makeProgress(smoothed));
         return control.stopRequested() ? Status::cancelled(toStd(TrainerText::tr("Training stopped at iteration %1").arg(info.iteration)))

@@ -19,6 +19,7 @@
 #include <condition_variable>
 #include <filesystem>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <mutex>
 #include <thread>
@@ -138,6 +139,42 @@ std::vector<RefinementCase> refinementCases(const std::vector<cv::Mat> &drawings
                                             const TrainingSettings &settings);
 RefinementCheck checkRefinement(InbetweenNet &net, const std::vector<RefinementCase> &cases, const TrainingSettings &settings,
                                 torch::Device device);
+
+// The weights of a run that scored best on the refinement check so far,
+// kept in memory by the training thread that owns the network (not
+// thread-safe). At a constant learning rate the weights wander from step
+// to step, and so do the inbetweens they make: on synfig_eye_blink_ink
+// the check went 63.7, 65.4, 65.8, 63.4, 67.7, 68.2, 62.0, 65.1 over
+// the last three and a half of five minutes and the real inbetweens with
+// it, CD 14.8-16.6, the three best checks the three best inbetweens
+// (docs/quality.md, "The best weights of the run"). The check's triplets
+// are held out of training, so a run of an erase-only correction keeps
+// the weights they rank best, not the last ones (runTraining).
+class BestCheckedWeights {
+public:
+    // Keeps a copy of `net`'s parameters and buffers when `score` (a
+    // RefinementCheck::network: lower is better, negative when nothing was
+    // checked) is below every score offered before. Returns whether it did.
+    bool offer(double score, int64_t iteration, InbetweenNet &net);
+    bool empty() const { return m_weights.empty(); }
+    double score() const { return m_score; }
+    int64_t iteration() const { return m_iteration; }
+    // Exchanges the kept weights with `net`'s (a network of the same
+    // shape): twice, and both are as before.
+    void swapWith(InbetweenNet &net);
+
+private:
+    double m_score = std::numeric_limits<double>::infinity();
+    int64_t m_iteration = -1;
+    std::vector<torch::Tensor> m_weights; // parameters, then buffers
+};
+
+// Training seconds between two checks that look for the best weights:
+// kBestWeightsCheckSeconds, or twenty times what the last check took
+// where that is longer (large drawings), so that looking costs at most
+// 5 % of the training time.
+constexpr double kBestWeightsCheckSeconds = 30.0;
+double secondsBetweenBestWeightsChecks(double lastCheckSeconds);
 
 // Which of a cut's triplets (paperTriplets) the refinement check holds out
 // of training: every fourth motion triplet, starting with the third, when

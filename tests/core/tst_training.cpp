@@ -546,6 +546,103 @@ private Q_SLOTS:
         }
     }
 
+    // A run keeps the weights that scored best on the check: a lower score
+    // replaces the kept copy, a tie, a higher score or none (−1) does not;
+    // swapping gives the network the kept weights and keeps its own, and
+    // swapping again restores both. Looking costs at most a twentieth of
+    // the training time: every 30 s, or 20× the last check where that is
+    // longer (hand values).
+    void bestCheckedWeightsAreKept()
+    {
+        TrainingSettings s = *presetSettings("aligned");
+        s.network.shape.width = 0.125;
+        InbetweenNet first = withOutputBias(s.network, -0.5f), second = withOutputBias(s.network, -0.1f);
+        auto bias = [](InbetweenNet &net) {
+            return net->named_parameters()["high28.bias"].view(-1)[0].item<float>();
+        };
+        BestCheckedWeights best;
+        QVERIFY(best.empty());
+        QVERIFY(!best.offer(-1.0, 5, first));
+        QVERIFY(best.offer(0.3, 10, first));
+        QVERIFY(!best.offer(0.3, 15, second));
+        QVERIFY(!best.offer(0.5, 20, second));
+        QCOMPARE(best.iteration(), int64_t(10));
+        QCOMPARE(best.score(), 0.3);
+        best.swapWith(second);
+        QCOMPARE(bias(second), -0.5f);
+        best.swapWith(second);
+        QCOMPARE(bias(second), -0.1f);
+        {
+            // The copy is a copy: training the network on does not change it.
+            torch::NoGradGuard noGrad;
+            first->named_parameters()["high28.bias"].fill_(0.25f);
+        }
+        best.swapWith(first);
+        QCOMPARE(bias(first), -0.5f);
+        QVERIFY(best.offer(0.2, 30, second));
+        QCOMPARE(best.iteration(), int64_t(30));
+        QCOMPARE(secondsBetweenBestWeightsChecks(0.5), 30.0);
+        QCOMPARE(secondsBetweenBestWeightsChecks(2.0), 40.0);
+    }
+
+    // On a cut long enough to hold triplets out, training that makes an
+    // erase-only network worse keeps the weights it started from: a model
+    // started from an untrained one (the motion alone, which nearly is the
+    // cut's evenly moving disc) and trained at a learning rate that
+    // scrambles it ends with the start model's weights and their own
+    // check. A cel correction keeps its last weights, whatever the check.
+    void trainingKeepsTheBestCheckedWeights_data()
+    {
+        QTest::addColumn<bool>("lineArt");
+        QTest::newRow("line art, erase-only") << true;
+        QTest::newRow("cels") << false;
+    }
+    void trainingKeepsTheBestCheckedWeights()
+    {
+        QFETCH(bool, lineArt);
+        QTemporaryDir dir;
+        TrainingSettings s = *presetSettings("aligned");
+        s.mode = lineArt ? DrawingMode::Scan : DrawingMode::Cel;
+        s.network.shape.width = 0.125;
+        s.cropWidth = s.cropHeight = 48;
+        s.batchSize = 2;
+        s.checkpointIntervalSeconds = 1e6;
+        s.network.residualFromFirst = s.network.eraseOnly = lineArt;
+        const fs::path startPath = dir.filePath(QStringLiteral("start.ibm")).toStdString();
+        InbetweenNet start(s.network);
+        CheckpointInfo startInfo;
+        startInfo.settings = s;
+        QVERIFY(saveCheckpoint(startPath, start, nullptr, startInfo).ok());
+
+        const std::vector<cv::Mat> cut = test::movingDisc({96, 64}, 9, 4);
+        TrainingRequest r;
+        r.drawings = std::make_shared<const std::vector<cv::Mat>>(cut);
+        r.settings = s;
+        r.settings.learningRate = 0.05;
+        r.checkpointPath = dir.filePath(QStringLiteral("m.ibm")).toStdString();
+        r.targetIterations = 6;
+        r.startFrom = startPath;
+        TrainingControl control;
+        const Status status = runTraining(r, control, {});
+        QVERIFY2(status.ok(), status.message.c_str());
+        auto kept = Checkpoint::read(r.checkpointPath);
+        QVERIFY(kept.ok());
+        QCOMPARE(kept->info().iteration, int64_t(6));
+        QVERIFY(kept->info().refinementTriplets >= 2);
+        auto net = kept->restoreModel(torch::kCPU);
+        const auto a = start->named_parameters();
+        const auto b = (*net)->named_parameters();
+        bool same = true;
+        for (const auto &p : a)
+            same = same && torch::equal(p.value(), b[p.key()]);
+        QCOMPARE(same, lineArt);
+        if (lineArt)
+            QCOMPARE(kept->info().refinementScore, kept->info().baseScore); // untrained: the motion alone
+        else
+            QVERIFY(kept->info().refinementScore != kept->info().baseScore);
+        QVERIFY(!kept->info().refinementAccepted);
+    }
+
     // The check's held-out triplets are moved as generation moves them: the
     // frame it must beat is the motion alone's 1/2 frame, along the arcs
     // through the drawings two before and two after where the cut has them
