@@ -276,16 +276,25 @@ RefinementCheck checkRefinement(InbetweenNet &net, const std::vector<RefinementC
     return check;
 }
 
+namespace {
+// A network's parameters, then its buffers: what BestCheckedWeights keeps.
+std::vector<torch::Tensor> weightTensors(InbetweenNet &net)
+{
+    std::vector<torch::Tensor> tensors = net->parameters();
+    for (const torch::Tensor &b : net->buffers())
+        tensors.push_back(b);
+    return tensors;
+}
+} // namespace
+
 bool BestCheckedWeights::offer(double score, int64_t iteration, InbetweenNet &net)
 {
     if (score < 0 || score >= m_score)
         return false;
     torch::NoGradGuard noGrad;
     m_weights.clear();
-    for (const torch::Tensor &p : net->parameters())
-        m_weights.push_back(p.detach().clone());
-    for (const torch::Tensor &b : net->buffers())
-        m_weights.push_back(b.detach().clone());
+    for (const torch::Tensor &t : weightTensors(net))
+        m_weights.push_back(t.detach().clone());
     m_score = score;
     m_iteration = iteration;
     return true;
@@ -294,16 +303,12 @@ bool BestCheckedWeights::offer(double score, int64_t iteration, InbetweenNet &ne
 void BestCheckedWeights::swapWith(InbetweenNet &net)
 {
     torch::NoGradGuard noGrad;
-    size_t i = 0;
-    auto swapOne = [&](torch::Tensor t) {
-        torch::Tensor current = t.detach().clone();
-        t.copy_(m_weights.at(i));
-        m_weights[i++] = current;
-    };
-    for (const torch::Tensor &p : net->parameters())
-        swapOne(p);
-    for (const torch::Tensor &b : net->buffers())
-        swapOne(b);
+    const std::vector<torch::Tensor> tensors = weightTensors(net);
+    for (size_t i = 0; i < tensors.size(); ++i) {
+        torch::Tensor current = tensors[i].detach().clone();
+        tensors[i].copy_(m_weights.at(i));
+        m_weights[i] = current;
+    }
 }
 
 double secondsBetweenBestWeightsChecks(double lastCheckSeconds)

@@ -95,6 +95,35 @@ cv::Mat lastPreview(const std::vector<cv::Mat> &drawings, const std::string &pre
     return s.ok() ? preview : cv::Mat();
 }
 
+// The aligned preset at a tiny size, line art with an erase-only
+// correction or cels with a free one.
+TrainingSettings tinyAlignedSettings(bool lineArt)
+{
+    TrainingSettings s = *presetSettings("aligned");
+    s.mode = lineArt ? DrawingMode::Scan : DrawingMode::Cel;
+    s.network.shape.width = 0.125;
+    s.cropWidth = s.cropHeight = 48;
+    s.batchSize = 2;
+    s.checkpointIntervalSeconds = 1e6;
+    s.network.residualFromFirst = s.network.eraseOnly = lineArt;
+    return s;
+}
+// Writes `net` as a start model of settings `s`, without optimizer state.
+bool saveStartModel(const fs::path &path, InbetweenNet &net, const TrainingSettings &s)
+{
+    CheckpointInfo info;
+    info.settings = s;
+    return saveCheckpoint(path, net, nullptr, info).ok();
+}
+bool sameWeights(InbetweenNet &a, InbetweenNet &b)
+{
+    const auto pb = b->named_parameters();
+    for (const auto &p : a->named_parameters())
+        if (!torch::equal(p.value(), pb[p.key()]))
+            return false;
+    return true;
+}
+
 InbetweenNet withOutputBias(const NetworkConfig &config, float bias)
 {
     InbetweenNet net(config);
@@ -306,18 +335,10 @@ private Q_SLOTS:
     void shortCutChecksItsStartModelAndKeepsIt()
     {
         QTemporaryDir dir;
-        TrainingSettings s = *presetSettings("aligned");
-        s.mode = DrawingMode::Scan;
-        s.network.shape.width = 0.125;
-        s.cropWidth = s.cropHeight = 48;
-        s.batchSize = 2;
-        s.checkpointIntervalSeconds = 1e6;
-        s.network.residualFromFirst = s.network.eraseOnly = true;
+        const TrainingSettings s = tinyAlignedSettings(true);
         const fs::path startPath = dir.filePath(QStringLiteral("start.ibm")).toStdString();
         InbetweenNet start = withOutputBias(s.network, 0.95f); // erases all it may
-        CheckpointInfo startInfo;
-        startInfo.settings = s;
-        QVERIFY(saveCheckpoint(startPath, start, nullptr, startInfo).ok());
+        QVERIFY(saveStartModel(startPath, start, s));
 
         const std::vector<cv::Mat> cut = slowingRing();
         const fs::path modelPath = dir.filePath(QStringLiteral("short.ibm")).toStdString();
@@ -601,18 +622,10 @@ private Q_SLOTS:
     {
         QFETCH(bool, lineArt);
         QTemporaryDir dir;
-        TrainingSettings s = *presetSettings("aligned");
-        s.mode = lineArt ? DrawingMode::Scan : DrawingMode::Cel;
-        s.network.shape.width = 0.125;
-        s.cropWidth = s.cropHeight = 48;
-        s.batchSize = 2;
-        s.checkpointIntervalSeconds = 1e6;
-        s.network.residualFromFirst = s.network.eraseOnly = lineArt;
+        const TrainingSettings s = tinyAlignedSettings(lineArt);
         const fs::path startPath = dir.filePath(QStringLiteral("start.ibm")).toStdString();
         InbetweenNet start(s.network);
-        CheckpointInfo startInfo;
-        startInfo.settings = s;
-        QVERIFY(saveCheckpoint(startPath, start, nullptr, startInfo).ok());
+        QVERIFY(saveStartModel(startPath, start, s));
 
         const std::vector<cv::Mat> cut = test::movingDisc({96, 64}, 9, 4);
         TrainingRequest r;
@@ -630,12 +643,7 @@ private Q_SLOTS:
         QCOMPARE(kept->info().iteration, int64_t(6));
         QVERIFY(kept->info().refinementTriplets >= 2);
         auto net = kept->restoreModel(torch::kCPU);
-        const auto a = start->named_parameters();
-        const auto b = (*net)->named_parameters();
-        bool same = true;
-        for (const auto &p : a)
-            same = same && torch::equal(p.value(), b[p.key()]);
-        QCOMPARE(same, lineArt);
+        QCOMPARE(sameWeights(start, *net), lineArt);
         if (lineArt)
             QCOMPARE(kept->info().refinementScore, kept->info().baseScore); // untrained: the motion alone
         else
