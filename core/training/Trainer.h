@@ -172,8 +172,12 @@ private:
 // Training seconds between two checks that look for the best weights:
 // kBestWeightsCheckSeconds, or twenty times what the last check took
 // where that is longer (large drawings), so that looking costs at most
-// 5 % of the training time.
-constexpr double kBestWeightsCheckSeconds = 30.0;
+// 5 % of the training time. Looks are taken often because good weights
+// are brief: on synfig_eye_blink_ink the run's best-checked weights gave
+// CD 12.88 when looked for every 3 s, 13.25 and 13.32 every 10 s, and
+// 13.66-15.30 in six runs every 30 s (docs/quality.md, "The best weights
+// of the run").
+constexpr double kBestWeightsCheckSeconds = 3.0;
 double secondsBetweenBestWeightsChecks(double lastCheckSeconds);
 
 // Which of a cut's triplets (paperTriplets) the refinement check holds out

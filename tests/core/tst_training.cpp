@@ -571,7 +571,7 @@ private Q_SLOTS:
     // replaces the kept copy, a tie, a higher score or none (−1) does not;
     // swapping gives the network the kept weights and keeps its own, and
     // swapping again restores both. Looking costs at most a twentieth of
-    // the training time: every 30 s, or 20× the last check where that is
+    // the training time: every 3 s, or 20× the last check where that is
     // longer (hand values).
     void bestCheckedWeightsAreKept()
     {
@@ -602,8 +602,8 @@ private Q_SLOTS:
         QCOMPARE(bias(first), -0.5f);
         QVERIFY(best.offer(0.2, 30, second));
         QCOMPARE(best.iteration(), int64_t(30));
-        QCOMPARE(secondsBetweenBestWeightsChecks(0.5), 30.0);
-        QCOMPARE(secondsBetweenBestWeightsChecks(2.0), 40.0);
+        QCOMPARE(secondsBetweenBestWeightsChecks(0.1), 3.0);
+        QCOMPARE(secondsBetweenBestWeightsChecks(0.5), 10.0);
     }
 
     // On a cut long enough to hold triplets out, training that makes an
