@@ -152,10 +152,6 @@
         <translation>auto、bar、lines、json、none のいずれか。</translation>
     </message>
     <message>
-        <source>Random seed.</source>
-        <translation>乱数のシード。</translation>
-    </message>
-    <message>
         <source>Minutes between checkpoints.</source>
         <translation>チェックポイントを保存する間隔（分）。</translation>
     </message>
@@ -988,6 +984,14 @@ Run &apos;inbetween COMMAND --help&apos; for the options of a command.</source>
     <message>
         <source>Start from random weights also where a short line-art cut would start from the line-art model shipped with the app.</source>
         <translation>短い線画のカットでも、アプリ付属の線画モデルではなくランダムな重みから始めます。</translation>
+    </message>
+    <message>
+        <source>Random seed of the training (default 1).</source>
+        <translation>学習の乱数シード（既定は 1）。</translation>
+    </message>
+    <message>
+        <source>--seed needs a whole number from 0 up, not &quot;%1&quot;</source>
+        <translation>--seed には 0 以上の整数を指定してください（「%1」は使えません）</translation>
     </message>
 </context>
 <context>

@@ -97,6 +97,24 @@ int usageError(const QString &message)
     return exitCodeFor(StatusCode::UsageError);
 }
 
+QCommandLineOption seedOption()
+{
+    return QCommandLineOption(QStringLiteral("seed"), CliText::tr("Random seed of the training (default 1)."),
+                              QStringLiteral("N"));
+}
+
+std::optional<int> applySeedOption(const QCommandLineParser &parser, const QCommandLineOption &seed, TrainingSettings &settings)
+{
+    if (!parser.isSet(seed))
+        return std::nullopt;
+    bool ok = false;
+    const qulonglong value = parser.value(seed).toULongLong(&ok);
+    if (!ok)
+        return usageError(CliText::tr("--seed needs a whole number from 0 up, not \"%1\"").arg(parser.value(seed)));
+    settings.seed = value;
+    return std::nullopt;
+}
+
 std::optional<int> parseOrExit(QCommandLineParser &parser, const QStringList &arguments, const QString &description)
 {
     parser.setApplicationDescription(description);

@@ -36,6 +36,13 @@ std::optional<ProgressStyle> parseProgressStyle(const QString &name);
 Result<TrainingSettings> settingsFromOptions(const QString &preset, const QString &mode, const QString &precision,
                                              const Cut &cut);
 
+// The --seed option of the commands that train, and its value: sets
+// settings.seed where the option is given, or returns a usage error's exit
+// code where its value is not a whole number from 0 up.
+QCommandLineOption seedOption();
+std::optional<int> applySeedOption(const QCommandLineParser &parser, const QCommandLineOption &seed,
+                                   TrainingSettings &settings);
+
 // One JSON object on one line, for --progress json.
 QString jsonLine(const QJsonObject &object);
 

@@ -91,7 +91,7 @@ int runTrain(const QStringList &arguments)
     const QCommandLineOption precision(QStringLiteral("precision"), TrainText::tr("fp32 or bf16 (default: the preset's)."), QStringLiteral("P"), QStringLiteral("auto"));
     const QCommandLineOption threads(QStringLiteral("threads"), TrainText::tr("Compute threads (default: physical cores)."), QStringLiteral("N"), QStringLiteral("0"));
     const QCommandLineOption progress(QStringLiteral("progress"), TrainText::tr("auto, bar, lines, json or none."), QStringLiteral("STYLE"), QStringLiteral("auto"));
-    const QCommandLineOption seed(QStringLiteral("seed"), TrainText::tr("Random seed."), QStringLiteral("N"));
+    const QCommandLineOption seed = seedOption();
     const QCommandLineOption checkpointMinutes(QStringLiteral("checkpoint-minutes"), TrainText::tr("Minutes between checkpoints."), QStringLiteral("M"));
     parser.addOptions({model, preset, minutes, iterations, resume, startFrom, randomWeights, overwrite, device, mode, precision, threads, progress, seed, checkpointMinutes});
     if (auto code = parseOrExit(parser, arguments, TrainText::tr("Train the network on one cut's own drawings.")))
@@ -152,8 +152,8 @@ int runTrain(const QStringList &arguments)
     auto settings = settingsFromOptions(parser.value(preset), parser.value(mode), parser.value(precision), *cut);
     if (!settings.ok())
         return report(settings.status());
-    if (parser.isSet(seed))
-        settings->seed = parser.value(seed).toULongLong();
+    if (auto code = applySeedOption(parser, seed, *settings))
+        return *code;
     if (parser.isSet(checkpointMinutes)) {
         const double m = parser.value(checkpointMinutes).toDouble(&ok);
         if (!ok || !std::isfinite(m) || m * 60.0 < kMinCheckpointIntervalSeconds || m * 60.0 > 1e7)

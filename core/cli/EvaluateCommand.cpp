@@ -264,7 +264,8 @@ int runEvaluate(const QStringList &arguments)
     const QCommandLineOption motionOnly(QStringLiteral("motion-only"), EvalText::tr("Score the default preset's inbetweens from motion alone, with the baselines (no training)."));
     const QCommandLineOption startFrom(QStringLiteral("start-from"), EvalText::tr("Start the model from the weights of FILE (a model of the same preset) instead of random ones."), QStringLiteral("FILE"));
     const QCommandLineOption randomWeights(QStringLiteral("random-weights"), EvalText::tr("Start from random weights also where a short line-art cut would start from the line-art model shipped with the app."));
-    parser.addOptions({minutes, preset, device, threads, progress, json, factor, comparePrecision, baselinesOnly, motionOnly, startFrom, randomWeights});
+    const QCommandLineOption seed = seedOption();
+    parser.addOptions({minutes, preset, device, threads, progress, json, factor, comparePrecision, baselinesOnly, motionOnly, startFrom, randomWeights, seed});
     if (auto code = parseOrExit(parser, arguments, EvalText::tr("Hold-out evaluation: train on part of a real sequence, predict the frames left out, score the model and the baselines.")))
         return *code;
     if (parser.positionalArguments().size() != 1)
@@ -347,6 +348,8 @@ int runEvaluate(const QStringList &arguments)
         auto settings = settingsFromOptions(presetName, mode, QStringLiteral("auto"), cut);
         if (!settings.ok())
             return report(settings.status());
+        if (auto code = applySeedOption(parser, seed, *settings))
+            return *code;
         trainingOptions.settings = *settings;
         trainingOptions.device = *dev;
         trainingOptions.maxSeconds = trainMinutes * 60.0;

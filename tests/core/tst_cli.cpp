@@ -40,6 +40,13 @@ private Q_SLOTS:
         const auto r = test::runCli({QStringLiteral("train"), QStringLiteral("somewhere")});
         QCOMPARE(r.exitCode, 2);
         QVERIFY2(r.err.contains(QStringLiteral("--model")), qPrintable(r.err));
+        QTemporaryDir dir;
+        test::writeCut(dir.path().toStdString(), test::movingDisc({32, 32}, 3, 2));
+        const auto badSeed = test::runCli({QStringLiteral("train"), dir.path(), QStringLiteral("--model"), dir.filePath(QStringLiteral("m.ibm")),
+                                           QStringLiteral("--seed"), QStringLiteral("seven")});
+        QCOMPARE(badSeed.exitCode, 2);
+        QVERIFY2(badSeed.err.contains(QStringLiteral("--seed needs a whole number")), qPrintable(badSeed.err));
+        QVERIFY(!QFile::exists(dir.filePath(QStringLiteral("m.ibm"))));
         QCOMPARE(test::runCli({QStringLiteral("generate"), QStringLiteral("x"), QStringLiteral("--model"), QStringLiteral("m"),
                                QStringLiteral("--out"), QStringLiteral("o"), QStringLiteral("--factor"), QStringLiteral("3")}).exitCode, 2);
     }

@@ -182,6 +182,9 @@ private Q_SLOTS:
         test::writeCut(dir.path().toStdString(), test::movingDisc({48, 32}, 5, 2, 4));
         QCOMPARE(test::runCli({QStringLiteral("evaluate"), dir.path(), QStringLiteral("--factor"), QStringLiteral("3")}).exitCode, 2);
         QCOMPARE(test::runCli({QStringLiteral("evaluate"), dir.path(), QStringLiteral("--minutes"), QStringLiteral("0")}).exitCode, 2);
+        const auto badSeed = test::runCli({QStringLiteral("evaluate"), dir.path(), QStringLiteral("--seed"), QStringLiteral("1e3")});
+        QCOMPARE(badSeed.exitCode, 2);
+        QVERIFY2(badSeed.err.contains(QStringLiteral("--seed")) && badSeed.err.contains(QStringLiteral("\"1e3\"")), qPrintable(badSeed.err));
         // Factor 4 on 5 frames: a cut of 2 drawings cannot be trained.
         const auto r = test::runCli({QStringLiteral("evaluate"), dir.path(), QStringLiteral("--factor"), QStringLiteral("4")});
         QCOMPARE(r.exitCode, 3);
@@ -283,7 +286,7 @@ private Q_SLOTS:
         // untrained on a cut this short.
         const auto r = test::runCli({QStringLiteral("evaluate"), dir.path(), QStringLiteral("--minutes"), QStringLiteral("0.05"),
                                      QStringLiteral("--json"), json, QStringLiteral("--progress"), QStringLiteral("none"),
-                                     QStringLiteral("--random-weights")});
+                                     QStringLiteral("--random-weights"), QStringLiteral("--seed"), QStringLiteral("7")});
         QVERIFY2(r.exitCode == 0, qPrintable(r.err));
         QFile f(json);
         QVERIFY(f.open(QIODevice::ReadOnly));
@@ -292,6 +295,7 @@ private Q_SLOTS:
         QVERIFY(training.value(QStringLiteral("trained")).toBool());
         QVERIFY(training.value(QStringLiteral("iterations")).toDouble() >= 1);
         QVERIFY(training.value(QStringLiteral("random_weights")).toBool());
+        QCOMPARE(training.value(QStringLiteral("settings")).toObject().value(QStringLiteral("seed")).toString(), QStringLiteral("7"));
         const QJsonArray methods = root.value(QStringLiteral("methods")).toArray();
         // The model, the aligned preset's motion alone, three baselines.
         QCOMPARE(methods.size(), 5);
