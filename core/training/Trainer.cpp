@@ -363,8 +363,13 @@ Status runTraining(const TrainingRequest &request, TrainingControl &control, con
             // Line art is moved forward (MotionAlignment.h): correct the first
             // moved drawing rather than the doubled mean of both.
             settings.network.residualFromFirst = settings.mode == DrawingMode::Scan;
-            // ... and let that correction only erase (NetworkConfig::eraseOnly).
+            // ... and let that correction only erase (NetworkConfig::eraseOnly),
+            // at half the preset's learning rate: its best-checked weights come
+            // in the first minutes and at the full rate move past them fast
+            // (docs/quality.md, "Half the learning rate").
             settings.network.eraseOnly = settings.mode == DrawingMode::Scan;
+            if (settings.network.eraseOnly)
+                settings.learningRate *= 0.5;
         }
         if (!resumeFrom && settings.alignInputs) {
             settings.motion = calibrateMotion(*request.drawings, settings.mode);

@@ -796,8 +796,9 @@ private Q_SLOTS:
         }
     }
 
-    // The trainer makes the aligned preset's line-art correction erase-only
-    // and leaves cels' free; the choice is kept with the model, and a model
+    // The trainer makes the aligned preset's line-art correction erase-only,
+    // trained at half the preset's learning rate, and leaves cels' free at
+    // the preset's rate; the choice is kept with the model, and a model
     // written before it existed corrects freely as it did.
     void eraseOnlyIsSetForLineArtAndStored()
     {
@@ -814,8 +815,10 @@ private Q_SLOTS:
             TrainingControl control;
             const Status status = runTraining(r, control, {});
             QVERIFY2(status.ok(), status.message.c_str());
-            const NetworkConfig stored = Checkpoint::read(model)->info().settings.network;
+            const TrainingSettings storedSettings = Checkpoint::read(model)->info().settings;
+            const NetworkConfig stored = storedSettings.network;
             QCOMPARE(stored.eraseOnly, mode == DrawingMode::Scan);
+            QCOMPARE(storedSettings.learningRate, mode == DrawingMode::Scan ? 2.5e-4 : 5e-4);
             QCOMPARE(stored.residualFromFirst, mode == DrawingMode::Scan);
         }
         TrainingSettings settings = *presetSettings("aligned");
