@@ -4,7 +4,7 @@
 // of each pair, per pair and over the cut (docs/quality.md, "Shifts set
 // from the cut's motion, not kept").
 //
-//   cut_motion SEQ [STEP]   the cut is every STEP-th frame (2: like evaluate)
+//   cut_motion SEQ [FACTOR]   the cut as `evaluate --factor FACTOR` takes it (2 or 4)
 //
 // Built against a configured build tree (tools/build.sh), from its build
 // folder, with the link line of any of its tools:
@@ -12,8 +12,9 @@
 //     -isystem /usr/include/torch/csrc/api/include -isystem /usr/include/x86_64-linux-gnu/qt6 \
 //     -isystem /usr/include/x86_64-linux-gnu/qt6/QtCore -fPIC ../tools/quality-lab/cut_motion.cpp -o /tmp/cut_motion \
 //     $(sed -n '/^build tools\/make-synthetic-sequence:/,/LINK_LIBRARIES/s/^ *LINK_LIBRARIES = //p' build.ninja | sed 's/"//g')
+#include "evaluation/Evaluation.h"
 #include "generation/MotionAlignment.h"
-#include "io/ImageIo.h"
+#include "io/Cut.h"
 
 #include <opencv2/imgproc.hpp>
 
@@ -38,30 +39,30 @@ static double percentile(std::vector<float> values, double p)
 int main(int argc, char **argv)
 {
     if (argc < 2) {
-        std::fprintf(stderr, "usage: cut_motion SEQ [STEP]\n");
+        std::fprintf(stderr, "usage: cut_motion SEQ [FACTOR]\n");
         return 2;
     }
     const std::filesystem::path dir = argv[1];
-    const int step = argc > 2 ? std::max(1, std::atoi(argv[2])) : 2;
-    std::vector<std::filesystem::path> files;
-    std::error_code ec;
-    for (const auto &entry : std::filesystem::directory_iterator(dir, ec))
-        if (entry.path().extension() == ".png")
-            files.push_back(entry.path());
-    if (ec || files.size() < size_t(step) + 1) {
-        std::fprintf(stderr, "%s: no cut of two or more PNG drawings\n", dir.c_str());
+    const int factor = argc > 2 ? std::atoi(argv[2]) : 2;
+    auto files = listCutFolder(dir);
+    if (!files.ok()) {
+        std::fprintf(stderr, "%s\n", files.status().message.c_str());
         return 1;
     }
-    std::sort(files.begin(), files.end());
-    std::vector<cv::Mat> cut;
-    for (size_t i = 0; i < files.size(); i += size_t(step)) {
-        auto drawing = loadDrawing(files[i]);
-        if (!drawing.ok()) {
-            std::fprintf(stderr, "%s\n", drawing.status().message.c_str());
-            return 1;
-        }
-        cut.push_back(*drawing);
+    const HoldOutSplit split = holdOutSplit(int(files->size()), factor);
+    if (split.cutFrames.size() < 2) {
+        std::fprintf(stderr, "%s: no cut of two or more drawings at factor %d (2 or 4)\n", dir.c_str(), factor);
+        return 1;
     }
+    std::vector<std::filesystem::path> cutFiles;
+    for (int frame : split.cutFrames)
+        cutFiles.push_back((*files)[size_t(frame)]);
+    auto loaded = loadCutFiles(dir, cutFiles);
+    if (!loaded.ok()) {
+        std::fprintf(stderr, "%s\n", loaded.status().message.c_str());
+        return 1;
+    }
+    const std::vector<cv::Mat> &cut = loaded->drawings;
     MotionSettings motion;
     motion.flow = MotionFlow::Fused;
     MotionAligner aligner(DrawingMode::Scan, motion);
