@@ -79,6 +79,15 @@ cv::Mat lineEdges(const cv::Mat &rgb)
 // which the lab never saw, checked them (docs/quality.md).
 constexpr double kFusionReach = 0.005; // σ, share of the shorter side
 constexpr double kFusionSharpness = 1.0; // px of score per factor e of weight
+// The smoothed weights are raised to this power before the flows are
+// averaged by them: where the candidates disagree by many pixels, the one
+// that scores better takes the region nearly whole instead of an average
+// that carries the line between them (a lid's line spread into a ladder of
+// copies). The smoothing before it still keeps a line on one flow. Picked
+// among 1, 2, 4, 8 and 16 on the moving line-art sequences of ../shared/data
+// and those of our own making, at ×2 and ×4 (docs/quality.md, "Flows fused
+// region by region").
+constexpr double kFusionFocus = 8.0;
 
 // A drawing's line edges as the fusion scores by them: as the drawing a
 // flow starts from, the edges and their density over the fusion's σ; as
@@ -133,7 +142,8 @@ cv::Mat fuseByLineEdges(const std::vector<cv::Mat> &candidates, const LineEdgeMa
     }
 
     // Weights: near edges exp(−(score − best) / sharpness), away from them
-    // the fallback alone; then smoothed, so that no line is torn.
+    // the fallback alone; then smoothed, so that no line is torn, and
+    // raised to kFusionFocus.
     constexpr float kNearEdges = 1e-3f; // edge density about 4σ from an edge
     std::vector<cv::Mat> weights(candidates.size());
     for (size_t c = 0; c < candidates.size(); ++c)
@@ -156,6 +166,7 @@ cv::Mat fuseByLineEdges(const std::vector<cv::Mat> &candidates, const LineEdgeMa
     cv::Mat fused(size, CV_32FC2, cv::Scalar::all(0)), total(size, CV_32F, cv::Scalar::all(0));
     for (size_t c = 0; c < candidates.size(); ++c) {
         cv::GaussianBlur(weights[c], weights[c], cv::Size(), sigma);
+        cv::pow(weights[c], kFusionFocus, weights[c]);
         total += weights[c];
         for (int y = 0; y < H; ++y) {
             const float *w = weights[c].ptr<float>(y);

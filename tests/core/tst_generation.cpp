@@ -691,6 +691,36 @@ private Q_SLOTS:
         QCOMPARE(cv::norm(same, candidates[1], cv::NORM_INF), 0.0);
     }
 
+    // Candidates that disagree by less: a 2 px line moving 6 px right, one
+    // candidate +6 px (its edges land on the moved line, score 0) and one
+    // +4 px (columns 104 and 105, 2 and 1 px from the line: score 1.5).
+    // Averaged by their weights 1 and e^−1.5 = 0.223 the flow on the line
+    // would be about (6 + 4 · 0.223) / 1.223 = 5.64 px, a line carried between
+    // where the two put it. With the weights raised to the 8th power the
+    // second's share is at most e^−12 ≈ 6·10⁻⁶ (leaks through the
+    // smoothing from off the line only add to the fallback's weight, which
+    // either is, and are at most 2·10⁻⁴ before the power): the flow on the
+    // line is within 10⁻³ px of +6.
+    void fusedFlowLetsTheBetterCandidateTakeTheLine()
+    {
+        const int size = 200;
+        auto drawing = [&](int x) {
+            cv::Mat m(size, size, CV_32FC3, cv::Scalar::all(1.0));
+            cv::rectangle(m, cv::Rect(x, 40, 2, 120), cv::Scalar::all(0.0), cv::FILLED);
+            return m;
+        };
+        const cv::Mat from = drawing(100), to = drawing(106);
+        const std::vector<cv::Mat> candidates{cv::Mat(size, size, CV_32FC2, cv::Scalar(6.0f, 0.0f)),
+                                              cv::Mat(size, size, CV_32FC2, cv::Scalar(4.0f, 0.0f))};
+        for (size_t fallback : {size_t(0), size_t(1)}) {
+            const cv::Mat fused = fuseLineFlows(candidates, from, to, fallback);
+            for (int y : {60, 100, 140})
+                for (int x : {100, 101})
+                    QVERIFY2(std::abs(fused.at<cv::Vec2f>(y, x)[0] - 6.0f) < 1e-3f,
+                             qPrintable(QString::number(fused.at<cv::Vec2f>(y, x)[0], 'f', 5)));
+        }
+    }
+
     // arcDisplacement against values worked out by hand, each pixel of a
     // drawing at 0 moving to 8 px right at 1, from −12 (before) and on to
     // 12 (after): a move that slows down. The uniform Catmull-Rom curve
