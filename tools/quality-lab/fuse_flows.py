@@ -11,7 +11,10 @@
 #                           the weights smoothed over SMOOTH% of the side,
 #                           the flows averaged; scored on all ink or on its
 #                           edges (ink next to paper). The product's
-#                           fuseLineFlows is `soft 0.5 1 0.5 edges`.
+#                           fuseLineFlows is `soft 0.5 1 0.5 edges`, with
+#                           the smoothed weights raised to the 8th power
+#                           since (fusion_switches.patch, docs/quality.md
+#                           "The focus"); this script has no power.
 # Usage: fuse_flows.py hard 0.5 0 | fuse_flows.py soft 0.5 1 0.5 edges
 from choose_tiles import *
 CANDS = [('blur', 0.01), ('blur', 0.02), ('df', 0)]
