@@ -1,6 +1,6 @@
 // How far a line-art cut's lines move between consecutive cut drawings,
 // measured with the motion alone's fused line-art flow (fuseLineFlows):
-// the flow's length at every ink pixel (gray < 0.99) of the first drawing
+// the flow's length at every ink pixel (gray < kLineThreshold) of the first drawing
 // of each pair, per pair and over the cut (docs/quality.md, "Shifts set
 // from the cut's motion, not kept").
 //
@@ -13,6 +13,7 @@
 //     -isystem /usr/include/x86_64-linux-gnu/qt6/QtCore -fPIC ../tools/quality-lab/cut_motion.cpp -o /tmp/cut_motion \
 //     $(sed -n '/^build tools\/make-synthetic-sequence:/,/LINK_LIBRARIES/s/^ *LINK_LIBRARIES = //p' build.ninja | sed 's/"//g')
 #include "evaluation/Evaluation.h"
+#include "evaluation/Metrics.h"
 #include "generation/MotionAlignment.h"
 #include "io/Cut.h"
 
@@ -74,7 +75,7 @@ int main(int argc, char **argv)
         std::vector<float> lengths;
         for (int y = 0; y < gray.rows; ++y)
             for (int x = 0; x < gray.cols; ++x)
-                if (gray.at<float>(y, x) < 0.99f) {
+                if (gray.at<float>(y, x) < float(kLineThreshold)) {
                     const cv::Vec2f v = flow.at<cv::Vec2f>(y, x);
                     lengths.push_back(std::hypot(v[0], v[1]));
                 }
