@@ -49,6 +49,25 @@ void decimate(QLineSeries *series)
 }
 } // namespace
 
+LossAxisSpan lossAxisSpan(double minLoss, double maxLoss)
+{
+    LossAxisSpan span;
+    if (!(minLoss > 0) || !std::isfinite(minLoss) || !std::isfinite(maxLoss))
+        return span;
+    const int low = int(std::floor(std::log10(minLoss)));
+    // × 1.0001: a loss of exactly 10^k gets the decade above it, not the
+    // plot's top edge.
+    const int high = std::max(low + 1, int(std::ceil(std::log10(maxLoss * 1.0001))));
+    // The smallest step whose ticks, the ends moved out to its multiples,
+    // number at most kLossAxisLabels.
+    for (span.step = 1;; ++span.step) {
+        span.lowDecade = span.step * int(std::floor(double(low) / span.step));
+        span.highDecade = span.step * int(std::ceil(double(high) / span.step));
+        if ((span.highDecade - span.lowDecade) / span.step + 1 <= kLossAxisLabels)
+            return span;
+    }
+}
+
 TrainingPanel::TrainingPanel(QWidget *parent) : QWidget(parent)
 {
     auto *layout = new QVBoxLayout(this);
@@ -171,8 +190,7 @@ TrainingPanel::TrainingPanel(QWidget *parent) : QWidget(parent)
     m_yAxis = new QLogValueAxis(chart);
     m_yAxis->setTitleText(tr("loss"));
     m_yAxis->setLabelFormat(QStringLiteral("%.3g"));
-    m_yAxis->setBase(10);
-    m_yAxis->setRange(1e-3, 1);
+    setLossAxis(LossAxisSpan{});
     chart->addAxis(m_xAxis, Qt::AlignBottom);
     chart->addAxis(m_yAxis, Qt::AlignLeft);
     for (QLineSeries *s : {m_loss, m_smoothed}) {
@@ -355,9 +373,14 @@ void TrainingPanel::addPoint(double iteration, double loss, double smoothed)
     m_maxLoss = first ? std::max(loss, smoothed) : std::max({m_maxLoss, loss, smoothed});
     m_maxIteration = std::max(m_maxIteration, iteration);
     m_xAxis->setRange(0, std::max(10.0, m_maxIteration * 1.05));
-    const double lo = std::pow(10.0, std::floor(std::log10(m_minLoss)));
-    const double hi = std::pow(10.0, std::ceil(std::log10(m_maxLoss * 1.0001)));
-    m_yAxis->setRange(lo, hi > lo ? hi : lo * 10);
+    setLossAxis(lossAxisSpan(m_minLoss, m_maxLoss));
+}
+
+void TrainingPanel::setLossAxis(const LossAxisSpan &span)
+{
+    m_lossAxis = span;
+    m_yAxis->setBase(std::pow(10.0, span.step));
+    m_yAxis->setRange(std::pow(10.0, span.lowDecade), std::pow(10.0, span.highDecade));
 }
 
 void TrainingPanel::setLossHistory(const QVector<float> &history)
@@ -377,7 +400,7 @@ void TrainingPanel::clearPlot()
     m_smoothed->clear();
     m_minLoss = m_maxLoss = m_maxIteration = 0;
     m_xAxis->setRange(0, 100);
-    m_yAxis->setRange(1e-3, 1);
+    setLossAxis(LossAxisSpan{});
 }
 
 int TrainingPanel::plottedPoints() const { return m_loss->count(); }

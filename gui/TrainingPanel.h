@@ -23,6 +23,19 @@ class QLogValueAxis;
 
 namespace ib {
 
+// The loss plot's log axis: from 10^lowDecade to 10^highDecade, a
+// labelled tick every `step` decades. Where the losses span more decades
+// than kLossAxisLabels − 1, ticks stand every few decades instead (the
+// axis base 10^step, the ends on multiples of step): with a label per
+// decade they would lack room, and Qt Charts then draws each as "…".
+struct LossAxisSpan {
+    int lowDecade = -3;
+    int highDecade = 0;
+    int step = 1;
+};
+constexpr int kLossAxisLabels = 5;
+LossAxisSpan lossAxisSpan(double minLoss, double maxLoss); // both > 0
+
 class TrainingPanel : public QWidget {
     Q_OBJECT
 public:
@@ -61,6 +74,7 @@ public:
     void setLossHistory(const QVector<float> &history);
     void clearPlot();
     int plottedPoints() const;
+    LossAxisSpan lossAxis() const { return m_lossAxis; }
     QImage previewImage() const { return m_preview; }
 
     QPushButton *startButton() const { return m_start; }
@@ -81,6 +95,7 @@ protected:
 
 private:
     void addPoint(double iteration, double loss, double smoothed);
+    void setLossAxis(const LossAxisSpan &span);
     void updatePreviewLabel();
     void fitWrappedText();
     void updateButtons();
@@ -107,6 +122,7 @@ private:
     QValueAxis *m_xAxis = nullptr;
     QLogValueAxis *m_yAxis = nullptr;
     double m_minLoss = 0, m_maxLoss = 0, m_maxIteration = 0;
+    LossAxisSpan m_lossAxis;
     QLabel *m_previewLabel = nullptr;
     QLabel *m_previewCaption = nullptr;
     QImage m_preview;

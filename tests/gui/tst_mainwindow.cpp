@@ -594,7 +594,8 @@ private Q_SLOTS:
         QVERIFY(again.showGenerated());
         QCOMPARE(again.frameCount(), 9);
         QCOMPARE(again.trainingPanel()->startButton()->text(), QStringLiteral("Continue"));
-        QVERIFY(again.trainingPanel()->plottedPoints() >= 0);
+        // The loss plot comes back from the checkpoint's history.
+        QCOMPARE(again.trainingPanel()->plottedPoints(), int(TrainingWorker::readCheckpoint(again.session().checkpointPath).lossHistory.size()));
         QVERIFY(QFileInfo::exists(again.session().projectFile));
     }
 
