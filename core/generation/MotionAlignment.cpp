@@ -889,9 +889,32 @@ cv::Mat warpByFlow(const cv::Mat &image, const cv::Mat &flow, double fraction)
     return out;
 }
 
-cv::Mat moveLinesByFlow(const cv::Mat &image, const cv::Mat &flow, double fraction) { return moveByFlow(image, flow, fraction, nullptr); }
+namespace {
+// How near its own motion must bring a hole's sampled source for the hole
+// to keep that source's value (moveBy, step 2). Line art keeps 1 px: at 2
+// a line that moved less than about twice its width left a copy of itself
+// behind (shared line art 0.842 → 0.837 at ×2 and 0.827 → 0.824 at ×4 from
+// the motion alone, our own sequences level; 0.5 and 1.5 px no better).
+// Cels keep 2 px: at 1 the blink's cels lost 0.8 dB (docs/quality.md, "A
+// closer hole fill for line art").
+constexpr float kLineMaxMiss = 1.0f;
+constexpr float kCelMaxMiss = 2.0f;
+
+cv::Mat moveBy(const cv::Mat &image, const cv::Mat &flow, double fraction, cv::Mat *reached, float maxMiss);
+} // namespace
+
+cv::Mat moveLinesByFlow(const cv::Mat &image, const cv::Mat &flow, double fraction)
+{
+    return moveBy(image, flow, fraction, nullptr, kLineMaxMiss);
+}
 
 cv::Mat moveByFlow(const cv::Mat &image, const cv::Mat &flow, double fraction, cv::Mat *reached)
+{
+    return moveBy(image, flow, fraction, reached, kCelMaxMiss);
+}
+
+namespace {
+cv::Mat moveBy(const cv::Mat &image, const cv::Mat &flow, double fraction, cv::Mat *reached, float maxMiss)
 {
     CV_Assert(image.type() == CV_32FC3 && flow.type() == CV_32FC2 && flow.size() == image.size());
     const int W = image.cols, H = image.rows;
@@ -932,10 +955,9 @@ cv::Mat moveByFlow(const cv::Mat &image, const cv::Mat &flow, double fraction, c
     //    a pixel or two wide; what is left wider is uncovered paper and stays
     //    white (filling from further, up to 32 px, changed no score in
     //    tools/quality-lab). The value there is kept only where the sampled
-    //    pixel's own motion brings it to within kMaxMiss of the destination:
+    //    pixel's own motion brings it to within maxMiss of the destination:
     //    that keeps a stretched line continuous and drops the ghost a hole
     //    would otherwise copy from where a moving line was.
-    constexpr float kMaxMiss = 2.0f;
     struct Kernel {
         int radius;
         std::vector<double> weights; // (2r+1)², row by row
@@ -991,7 +1013,7 @@ cv::Mat moveByFlow(const cv::Mat &image, const cv::Mat &flow, double fraction, c
                 const cv::Vec2f f = flowAt(px, py);
                 const float mx = px + k * f[0] - float(x), my = py + k * f[1] - float(y);
                 const int nx = int(std::floor(px + 0.5f)), ny = int(std::floor(py + 0.5f));
-                if (mx * mx + my * my <= kMaxMiss * kMaxMiss && nx >= 0 && nx < W && ny >= 0 && ny < H) {
+                if (mx * mx + my * my <= maxMiss * maxMiss && nx >= 0 && nx < W && ny >= 0 && ny < H) {
                     out.at<cv::Vec3f>(y, x) = image.at<cv::Vec3f>(ny, nx);
                     if (reached)
                         reached->at<uchar>(y, x) = 255;
@@ -1002,6 +1024,7 @@ cv::Mat moveByFlow(const cv::Mat &image, const cv::Mat &flow, double fraction, c
     }
     return out;
 }
+} // namespace
 
 cv::Mat cleanLineArt(const cv::Mat &rgb, double paperLevel)
 {

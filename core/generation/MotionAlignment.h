@@ -305,14 +305,15 @@ cv::Mat warpByFlow(const cv::Mat &image, const cv::Mat &flow, double fraction);
 // do). Destinations that nothing reaches, because the flow stretches a
 // line or uncovers paper, take the mean source of their nearest landed
 // neighbours, and keep that source's value only if its own motion brings
-// it to within 2 px of them: stretched lines stay continuous (splatting
+// it to within 1 px of them: stretched lines stay continuous (splatting
 // the ink pixels alone left them dotted), and no ghost is left where a
 // line moved away. Values are copied, never blended, so lines keep their
 // darkness and weight; what nothing reaches is white.
 cv::Mat moveLinesByFlow(const cv::Mat &image, const cv::Mat &flow, double fraction);
 
-// moveLinesByFlow, and in `reached` (CV_8U, 255 or 0) the destinations that
-// took a value: where a pixel landed, or a hole's sample passed the check.
+// moveLinesByFlow for cels, and in `reached` (CV_8U, 255 or 0) the
+// destinations that took a value: where a pixel landed, or a hole's sample
+// passed the check, here within 2 px (a cel's fills are wider than lines).
 // What is white elsewhere is not the drawing's paper but nothing at all,
 // which cels fill from the other cel.
 cv::Mat moveByFlow(const cv::Mat &image, const cv::Mat &flow, double fraction, cv::Mat *reached);

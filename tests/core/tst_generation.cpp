@@ -393,6 +393,36 @@ private Q_SLOTS:
         }
     }
 
+    // A one-pixel line at x = 10 (every row), flow (4, 0) on it and none
+    // on the paper, fraction ½: it lands at x = 12 and nothing lands at 10.
+    // That hole's landed neighbours within 3 px (σ = 1) came from 7, 8, 9,
+    // 11, 10 (the line, now at 12) and 13: weights e^(−d²/2) for d = 1, 2,
+    // 3 on each side sum to 1.50596, and the line's pixel, 2 px short of
+    // where its symmetric place would be, pulls the mean source to
+    // 10 − 2 × 0.13534 / 1.50596 = 9.82027. The flow there, bilinear
+    // between 0 at 9 and 4 at 10, is 3.28108, and half of it takes the
+    // source to 11.46081: 1.46 px from the hole. Line art (within 1 px)
+    // leaves the hole paper; cels (within 2 px) keep the sample, the line's
+    // own ink, there.
+    void holesKeepASampleWithinAPixelForLinesAndTwoForCels()
+    {
+        cv::Mat image(9, 24, CV_32FC3, cv::Scalar::all(1.0));
+        cv::Mat flow(9, 24, CV_32FC2, cv::Scalar::all(0));
+        for (int y = 0; y < 9; ++y) {
+            image.at<cv::Vec3f>(y, 10) = cv::Vec3f(0, 0, 0);
+            flow.at<cv::Vec2f>(y, 10) = cv::Vec2f(4, 0);
+        }
+        const int row = 4; // 3 rows of neighbours on each side
+        const cv::Mat lines = moveLinesByFlow(image, flow, 0.5);
+        for (int x = 0; x < 24; ++x)
+            QCOMPARE(lines.at<cv::Vec3f>(row, x)[0], x == 12 ? 0.0f : 1.0f);
+        cv::Mat reached;
+        const cv::Mat cel = moveByFlow(image, flow, 0.5, &reached);
+        for (int x = 0; x < 24; ++x)
+            QCOMPARE(cel.at<cv::Vec3f>(row, x)[0], x == 12 || x == 10 ? 0.0f : 1.0f);
+        QCOMPARE(int(reached.at<uchar>(row, 10)), 255);
+    }
+
     // Where two pixels land on one destination the darker wins (grey 0.2
     // over grey 0.5 over paper), where they came from is paper again, and
     // a pixel moved outside the drawing is dropped.
